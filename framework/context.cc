@@ -1,0 +1,108 @@
+#include "rled/framework/context.h"
+
+#include <stdexcept>
+
+#include "rled/framework/system.h"
+
+namespace rled {
+
+Context::Context(const System* system, int num_input_ports)
+    : system_(system),
+      input_sources_(static_cast<std::size_t>(num_input_ports), nullptr),
+      fixed_inputs_(static_cast<std::size_t>(num_input_ports)),
+      input_is_fixed_(static_cast<std::size_t>(num_input_ports), false) {}
+
+Context::~Context() = default;
+
+void Context::SetTime(double time) {
+  if (!is_root()) {
+    throw std::logic_error("Context::SetTime: the context of '" + system_->GetPath() +
+                           "' is a subcontext; set the time on the root context");
+  }
+  time_storage_ = time;
+}
+
+void Context::SetContinuousState(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (x.size() != num_continuous_) {
+    throw std::invalid_argument("Context::SetContinuousState: '" + system_->GetPath() + "' has " +
+                                std::to_string(num_continuous_) + " continuous states, got a vector of size " +
+                                std::to_string(x.size()));
+  }
+  get_mutable_continuous_state() = x;
+}
+
+void Context::SetDiscreteState(const Eigen::Ref<const Eigen::VectorXd>& xd) {
+  if (xd.size() != num_discrete_) {
+    throw std::invalid_argument("Context::SetDiscreteState: '" + system_->GetPath() + "' has " +
+                                std::to_string(num_discrete_) + " discrete states, got a vector of size " +
+                                std::to_string(xd.size()));
+  }
+  get_mutable_discrete_state() = xd;
+}
+
+void Context::FixInputPort(int index, const Eigen::Ref<const Eigen::VectorXd>& value) {
+  if (index < 0 || index >= num_input_ports()) {
+    throw std::out_of_range("Context::FixInputPort: '" + system_->GetPath() + "' has " +
+                            std::to_string(num_input_ports()) + " input ports, no index " +
+                            std::to_string(index));
+  }
+  const InputPort& port = system_->get_input_port(index);
+  if (value.size() != port.size()) {
+    throw std::invalid_argument("FixInputPort: " + port.Describe() + " has size " +
+                                std::to_string(port.size()) + ", got a value of size " +
+                                std::to_string(value.size()));
+  }
+  const auto i = static_cast<std::size_t>(index);
+  if (input_sources_[i] != nullptr && !input_is_fixed_[i]) {
+    throw std::logic_error("FixInputPort: " + port.Describe() +
+                           " is connected inside its diagram; only unconnected inputs can be fixed");
+  }
+  fixed_inputs_[i] = value;  // allocates only the first time a port is fixed
+  input_is_fixed_[i] = true;
+  SetInputSource(index, &fixed_inputs_[i]);
+}
+
+void Context::SetInputSource(int index, const Eigen::VectorXd* source) {
+  const auto i = static_cast<std::size_t>(index);
+  input_sources_[i] = source;
+  if (i < exported_input_targets_.size()) {
+    for (const auto& [sub, input] : exported_input_targets_[i]) {
+      subcontexts_[static_cast<std::size_t>(sub)]->SetInputSource(input, source);
+    }
+  }
+}
+
+void Context::AllocateRootStorage(int num_continuous, int num_discrete) {
+  continuous_storage_ = Eigen::VectorXd::Zero(num_continuous);
+  discrete_storage_ = Eigen::VectorXd::Zero(num_discrete);
+  AssignViews(continuous_storage_.data(), discrete_storage_.data(), &time_storage_, nullptr);
+}
+
+void Context::AssignViews(double* continuous, double* discrete, const double* time, Context* parent) {
+  parent_ = parent;
+  time_ = time;
+  continuous_ = continuous;
+  discrete_ = discrete;
+  num_continuous_ = system_->num_continuous_states();
+  num_discrete_ = system_->num_discrete_states();
+  // Subsystem segments are laid out in subsystem order (Diagram's offsets agree).
+  int xc = 0;
+  int xd = 0;
+  for (auto& sub : subcontexts_) {
+    sub->AssignViews(continuous + xc, discrete + xd, time, this);
+    xc += sub->system_->num_continuous_states();
+    xd += sub->system_->num_discrete_states();
+  }
+}
+
+void Context::SetTimeAndStateFrom(const Context& other) {
+  if (other.system_ != system_) {
+    throw std::logic_error("Context::SetTimeAndStateFrom: source context belongs to '" +
+                           other.system_->GetPath() + "', this one to '" + system_->GetPath() + "'");
+  }
+  if (is_root()) time_storage_ = other.get_time();
+  get_mutable_continuous_state() = other.get_continuous_state();
+  get_mutable_discrete_state() = other.get_discrete_state();
+}
+
+}  // namespace rled

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace rled {
+
+class Context;
+class System;
+
+/// A named, fixed-size vector input of a System. Owned by its system; obtained with
+/// System::get_input_port() or GetInputPort(name).
+class InputPort {
+ public:
+  InputPort(const System* system, int index, std::string name, int size)
+      : system_(system), index_(index), name_(std::move(name)), size_(size) {}
+
+  const System& get_system() const { return *system_; }
+  int get_index() const { return index_; }
+  const std::string& get_name() const { return name_; }
+  int size() const { return size_; }
+
+  /// The value this input sees in `context` (the context of this port's system).
+  /// Throws when the input is neither connected nor fixed.
+  const Eigen::VectorXd& Eval(const Context& context) const;
+
+  /// Fixes this input's value in `context`, to evaluate the system on its own.
+  void FixValue(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const;
+
+  /// "input 'u' (0) of 'diagram/gain'", for error messages.
+  std::string Describe() const;
+
+ private:
+  const System* system_;
+  int index_;
+  std::string name_;
+  int size_;
+};
+
+}  // namespace rled

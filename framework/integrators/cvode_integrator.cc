@@ -1,0 +1,470 @@
+#include "rled/framework/integrators/cvode_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "rled/framework/context.h"
+#include "rled/framework/error.h"
+#include "rled/framework/integrators/integrator_util.h"
+#include "rled/framework/system.h"
+
+namespace rled {
+namespace {
+
+// Room for CVODE's messages, reserved once so that capturing one (a warning in
+// the middle of a run) does not allocate.
+constexpr std::size_t kMessageCapacity = 1024;
+
+// Copies `text` into `out` within its reserved capacity (truncating), so that
+// the error handler never allocates.
+void AssignBounded(std::string& out, const char* text) {
+  out.clear();
+  if (text == nullptr) return;
+  out.append(text, std::min(std::strlen(text), out.capacity()));
+}
+
+std::string FormatDouble(double value, int precision) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << value;
+  return s.str();
+}
+
+// CVODE's name for a return flag; the returned C string is malloc'ed by CVODE.
+std::string FlagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string result = name != nullptr ? name : "unknown flag";
+  std::free(name);
+  return result;
+}
+
+// CVODE's counters, to sum them over restarts (CVodeReInit zeroes them).
+struct Counters {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long error_test_failures = 0;
+  long convergence_failures = 0;
+  long nonlinear_iterations = 0;
+  long jacobian_evaluations = 0;
+  long fd_jacobian_rhs_evaluations = 0;
+  long linear_solver_setups = 0;
+};
+
+// Indices into IntegratorStatistics::extra, named in DoInitialize().
+enum Extra : int {
+  kInternalSteps,
+  kIntegratorRhsEvaluations,
+  kErrorTestFailures,
+  kConvergenceFailures,
+  kNonlinearIterations,
+  kJacobianEvaluations,
+  kFdJacobianRhsEvaluations,
+  kLinearSolverSetups,
+  kLastOrder,
+  kLastStepSize,
+  kRestarts,
+  kEulerBridgeSteps,
+  kWarnings,
+  kNumExtras
+};
+
+}  // namespace
+
+struct CvodeIntegrator::Impl {
+  Impl() {
+    message.reserve(kMessageCapacity);
+    warning.reserve(kMessageCapacity);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {
+    // CVODE's memory refers to the solvers and the context: free it first.
+    if (mem != nullptr) CVodeFree(&mem);
+    if (nls != nullptr) SUNNonlinSolFree(nls);
+    if (ls != nullptr) SUNLinSolFree(ls);
+    if (matrix != nullptr) SUNMatDestroy(matrix);
+    if (y != nullptr) N_VDestroy(y);
+    if (sunctx != nullptr) SUNContext_Free(&sunctx);
+  }
+
+  CvodeIntegrator* owner = nullptr;
+  int n = 0;
+  SUNContext sunctx = nullptr;
+  N_Vector y = nullptr;  // CVODE's initial state and output vector
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver ls = nullptr;
+  SUNNonlinearSolver nls = nullptr;
+  void* mem = nullptr;
+
+  // An exception thrown inside a callback, held until CVode() has returned.
+  std::exception_ptr pending;
+  std::string message;  // CVODE's last error message
+  std::string warning;  // CVODE's last warning
+
+  // The last accepted time and state: what the context holds unless someone else
+  // changed it, and where it is put back after a failure.
+  double t_last = 0.0;
+  Eigen::VectorXd x_last;
+  Eigen::VectorXd xdot;  // for the Euler bridge
+  bool needs_restart = false;
+  bool fresh = true;  // no CVODE step since the last (re)initialization
+
+  double counted_t_stop = std::numeric_limits<double>::quiet_NaN();
+  long steps_toward_t_stop = 0;
+
+  Counters last;   // CVODE's counters when last read, since the last restart
+  Counters total;  // summed over restarts
+  long restarts = 0;
+  long euler_bridge_steps = 0;
+  long warnings = 0;
+};
+
+// The functions CVODE calls back. None lets an exception escape into C.
+struct CvodeCallbacks {
+  static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+    auto* impl = static_cast<CvodeIntegrator::Impl*>(user_data);
+    try {
+      const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), impl->n);
+      Eigen::Map<Eigen::VectorXd> xdot(N_VGetArrayPointer(ydot), impl->n);
+      impl->owner->EvalDerivatives(t, x, xdot);
+      return 0;
+    } catch (...) {
+      impl->pending = std::current_exception();
+      return -1;  // unrecoverable: CVode() returns CV_RHSFUNC_FAIL at once
+    }
+  }
+
+  static int Jacobian(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
+                      N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+    auto* impl = static_cast<CvodeIntegrator::Impl*>(user_data);
+    try {
+      const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), impl->n);
+      // SUNDenseMatrix stores columns contiguously with leading dimension n,
+      // exactly Eigen's default column-major layout.
+      Eigen::Map<Eigen::MatrixXd> J(SUNDenseMatrix_Data(jac), impl->n, impl->n);
+      impl->owner->options_.jacobian(t, x, J);
+      if (!J.allFinite()) {
+        Eigen::Index row = 0, col = 0;
+        for (col = 0; col < J.cols(); ++col) {
+          for (row = 0; row < J.rows(); ++row) {
+            if (!std::isfinite(J(row, col))) break;
+          }
+          if (row < J.rows()) break;
+        }
+        throw SimulationError("integrator '" + impl->owner->name() + "': the user Jacobian has J(" +
+                                  std::to_string(row) + ", " + std::to_string(col) + ") = " +
+                                  FormatDouble(J(row, col), 6) + " at t = " + FormatDouble(t, 17) + " s",
+                              t, impl->owner->system().GetPath());
+      }
+      return 0;
+    } catch (...) {
+      impl->pending = std::current_exception();
+      return -1;
+    }
+  }
+
+  static void ErrorHandler(int error_code, const char* /*module*/, const char* function, char* msg,
+                           void* user_data) {
+    auto* impl = static_cast<CvodeIntegrator::Impl*>(user_data);
+    if (error_code == CV_WARNING) {
+      ++impl->warnings;
+      AssignBounded(impl->warning, msg);
+      return;
+    }
+    AssignBounded(impl->message, msg);
+    if (function != nullptr && impl->message.size() + std::strlen(function) + 3 <= impl->message.capacity()) {
+      impl->message.append(" (").append(function).append(")");
+    }
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(CvodeOptions options) : options_(std::move(options)) {
+  const char* const self = options_.method == CvodeOptions::Method::kBdf ? "cvode-bdf" : "cvode-adams";
+  auto fail = [self](const char* option, const std::string& value, const char* rule) {
+    throw std::invalid_argument(std::string("integrator '") + self + "': CvodeOptions::" + option + " = " + value +
+                                "; it must " + rule);
+  };
+  auto str = [](double v) { return FormatDouble(v, 6); };
+  if (options_.method != CvodeOptions::Method::kBdf && options_.method != CvodeOptions::Method::kAdams) {
+    fail("method", std::to_string(static_cast<int>(options_.method)), "be kBdf or kAdams");
+  }
+  if (!(options_.relative_tolerance >= 0.0 && options_.relative_tolerance < 1.0)) {
+    fail("relative_tolerance", str(options_.relative_tolerance), "lie in [0, 1)");
+  }
+  if (!(options_.absolute_tolerance >= 0.0) || !std::isfinite(options_.absolute_tolerance)) {
+    fail("absolute_tolerance", str(options_.absolute_tolerance), "be finite and >= 0");
+  }
+  if (options_.relative_tolerance == 0.0 && options_.absolute_tolerance == 0.0) {
+    fail("absolute_tolerance", str(options_.absolute_tolerance), "be positive when relative_tolerance is 0");
+  }
+  if (!(options_.max_step >= 0.0) || !std::isfinite(options_.max_step)) {
+    fail("max_step", str(options_.max_step), "be finite and >= 0 (0: no limit)");
+  }
+  if (!(options_.initial_step >= 0.0) || !std::isfinite(options_.initial_step)) {
+    fail("initial_step", str(options_.initial_step), "be finite and >= 0 (0: automatic)");
+  }
+  if (options_.max_step > 0.0 && options_.initial_step > options_.max_step) {
+    fail("initial_step", str(options_.initial_step), "not exceed max_step");
+  }
+  if (options_.max_num_steps <= 0) fail("max_num_steps", std::to_string(options_.max_num_steps), "be positive");
+  const int highest_order = options_.method == CvodeOptions::Method::kBdf ? 5 : 12;
+  if (options_.max_order < 0 || options_.max_order > highest_order) {
+    fail("max_order", std::to_string(options_.max_order),
+         options_.method == CvodeOptions::Method::kBdf ? "lie in [0, 5] for BDF (0: 5)"
+                                                       : "lie in [0, 12] for Adams (0: 12)");
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+std::string CvodeIntegrator::name() const {
+  return options_.method == CvodeOptions::Method::kBdf ? "cvode-bdf" : "cvode-adams";
+}
+
+void CvodeIntegrator::DoInitialize() {
+  // A new Impl frees whatever a previous Initialize() created.
+  impl_ = std::make_unique<Impl>();
+  Impl& impl = *impl_;
+  impl.owner = this;
+  impl.n = num_states();
+  impl.t_last = context().get_time();
+  impl.x_last = context().get_continuous_state();
+  impl.xdot.setZero(impl.n);
+  auto& extra = mutable_statistics().extra;
+  extra = {{"internal_steps", 0},
+           {"integrator_rhs_evaluations", 0},
+           {"error_test_failures", 0},
+           {"nonlinear_convergence_failures", 0},
+           {"nonlinear_iterations", 0},
+           {"jacobian_evaluations", 0},
+           {"fd_jacobian_rhs_evaluations", 0},
+           {"linear_solver_setups", 0},
+           {"last_order", 0},
+           {"last_step_size", 0},
+           {"restarts", 0},
+           {"euler_bridge_steps", 0},
+           {"warnings", 0}};
+  if (impl.n == 0) return;  // nothing to integrate; DoStep just advances time
+
+  auto check = [this](int flag, const char* function) {
+    if (flag < 0) {
+      throw SimulationError("integrator '" + name() + "': " + function + " failed with " + FlagName(flag) + ": " +
+                                impl_->message,
+                            context().get_time(), system().GetPath());
+    }
+  };
+  auto check_ptr = [this](const void* p, const char* function) {
+    if (p == nullptr) {
+      throw SimulationError("integrator '" + name() + "': " + function + " failed: " + impl_->message,
+                            context().get_time(), system().GetPath());
+    }
+  };
+  check(SUNContext_Create(nullptr, &impl.sunctx), "SUNContext_Create");
+  impl.y = N_VNew_Serial(impl.n, impl.sunctx);
+  check_ptr(impl.y, "N_VNew_Serial");
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(impl.y), impl.n) = impl.x_last;
+
+  const bool bdf = options_.method == CvodeOptions::Method::kBdf;
+  impl.mem = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, impl.sunctx);
+  check_ptr(impl.mem, "CVodeCreate");
+  // Before anything else, so that no message goes to stderr.
+  check(CVodeSetErrHandlerFn(impl.mem, &CvodeCallbacks::ErrorHandler, &impl), "CVodeSetErrHandlerFn");
+  check(CVodeInit(impl.mem, &CvodeCallbacks::Rhs, impl.t_last, impl.y), "CVodeInit");
+  check(CVodeSetUserData(impl.mem, &impl), "CVodeSetUserData");
+  check(CVodeSStolerances(impl.mem, options_.relative_tolerance, options_.absolute_tolerance), "CVodeSStolerances");
+  if (bdf) {
+    // Newton iteration (CVODE's default nonlinear solver) with a dense LU: the
+    // states of an arm with motors number a few dozen at most.
+    impl.matrix = SUNDenseMatrix(impl.n, impl.n, impl.sunctx);
+    check_ptr(impl.matrix, "SUNDenseMatrix");
+    impl.ls = SUNLinSol_Dense(impl.y, impl.matrix, impl.sunctx);
+    check_ptr(impl.ls, "SUNLinSol_Dense");
+    check(CVodeSetLinearSolver(impl.mem, impl.ls, impl.matrix), "CVodeSetLinearSolver");
+    if (options_.jacobian) check(CVodeSetJacFn(impl.mem, &CvodeCallbacks::Jacobian), "CVodeSetJacFn");
+  } else {
+    // Adams is for non-stiff problems, where fixed-point (functional) iteration
+    // converges: no Jacobian, no linear solves, no n×n storage. Newton would only
+    // pay for finite-difference Jacobians that a non-stiff problem does not need.
+    impl.nls = SUNNonlinSol_FixedPoint(impl.y, 0, impl.sunctx);
+    check_ptr(impl.nls, "SUNNonlinSol_FixedPoint");
+    check(CVodeSetNonlinearSolver(impl.mem, impl.nls), "CVodeSetNonlinearSolver");
+  }
+  if (options_.max_step > 0.0) check(CVodeSetMaxStep(impl.mem, options_.max_step), "CVodeSetMaxStep");
+  if (options_.initial_step > 0.0) check(CVodeSetInitStep(impl.mem, options_.initial_step), "CVodeSetInitStep");
+  if (options_.max_order > 0) check(CVodeSetMaxOrd(impl.mem, options_.max_order), "CVodeSetMaxOrd");
+}
+
+void CvodeIntegrator::DoReset() {
+  // Lazily: several resets in a row (or one before the first step) cost one restart.
+  if (impl_ != nullptr) impl_->needs_restart = true;
+}
+
+void CvodeIntegrator::Restart() {
+  Impl& impl = *impl_;
+  impl.t_last = context().get_time();
+  impl.x_last = context().get_continuous_state();
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(impl.y), impl.n) = impl.x_last;
+  const int flag = CVodeReInit(impl.mem, impl.t_last, impl.y);
+  if (flag < 0) ThrowCvodeFailure(flag, impl.t_last);
+  impl.last = {};  // CVODE's counters restart from zero
+  ++impl.restarts;
+  impl.needs_restart = false;
+  impl.fresh = true;
+}
+
+void CvodeIntegrator::TinyStep(double t_stop) {
+  Impl& impl = *impl_;
+  const double h = t_stop - impl.t_last;
+  EvalDerivatives(impl.t_last, impl.x_last, impl.xdot);
+  impl.x_last += h * impl.xdot;
+  impl.t_last = t_stop;
+  AcceptStep(t_stop, impl.x_last);
+  ++impl.euler_bridge_steps;
+  mutable_statistics().extra[kEulerBridgeSteps].second = static_cast<double>(impl.euler_bridge_steps);
+  // CVODE still stands at the old time; restart it from the new point.
+  impl.needs_restart = true;
+}
+
+void CvodeIntegrator::UpdateStatistics() {
+  Impl& impl = *impl_;
+  Counters now;
+  CVodeGetNumSteps(impl.mem, &now.steps);
+  CVodeGetNumRhsEvals(impl.mem, &now.rhs_evaluations);
+  CVodeGetNumErrTestFails(impl.mem, &now.error_test_failures);
+  CVodeGetNumNonlinSolvConvFails(impl.mem, &now.convergence_failures);
+  CVodeGetNumNonlinSolvIters(impl.mem, &now.nonlinear_iterations);
+  if (impl.ls != nullptr) {  // asking for linear-solver counters without one is an error
+    CVodeGetNumJacEvals(impl.mem, &now.jacobian_evaluations);
+    CVodeGetNumLinRhsEvals(impl.mem, &now.fd_jacobian_rhs_evaluations);
+    CVodeGetNumLinSolvSetups(impl.mem, &now.linear_solver_setups);
+  }
+  auto add = [](long& total, long& last, long current) {
+    total += current - last;
+    last = current;
+  };
+  add(impl.total.steps, impl.last.steps, now.steps);
+  add(impl.total.rhs_evaluations, impl.last.rhs_evaluations, now.rhs_evaluations);
+  add(impl.total.error_test_failures, impl.last.error_test_failures, now.error_test_failures);
+  add(impl.total.convergence_failures, impl.last.convergence_failures, now.convergence_failures);
+  add(impl.total.nonlinear_iterations, impl.last.nonlinear_iterations, now.nonlinear_iterations);
+  add(impl.total.jacobian_evaluations, impl.last.jacobian_evaluations, now.jacobian_evaluations);
+  add(impl.total.fd_jacobian_rhs_evaluations, impl.last.fd_jacobian_rhs_evaluations,
+      now.fd_jacobian_rhs_evaluations);
+  add(impl.total.linear_solver_setups, impl.last.linear_solver_setups, now.linear_solver_setups);
+
+  int order = 0;
+  sunrealtype h_last = 0.0;
+  CVodeGetLastOrder(impl.mem, &order);
+  CVodeGetLastStep(impl.mem, &h_last);
+
+  IntegratorStatistics& stats = mutable_statistics();
+  stats.rejected_steps = impl.total.error_test_failures + impl.total.convergence_failures;
+  auto& extra = stats.extra;
+  extra[kInternalSteps].second = static_cast<double>(impl.total.steps);
+  extra[kIntegratorRhsEvaluations].second = static_cast<double>(impl.total.rhs_evaluations);
+  extra[kErrorTestFailures].second = static_cast<double>(impl.total.error_test_failures);
+  extra[kConvergenceFailures].second = static_cast<double>(impl.total.convergence_failures);
+  extra[kNonlinearIterations].second = static_cast<double>(impl.total.nonlinear_iterations);
+  extra[kJacobianEvaluations].second = static_cast<double>(impl.total.jacobian_evaluations);
+  extra[kFdJacobianRhsEvaluations].second = static_cast<double>(impl.total.fd_jacobian_rhs_evaluations);
+  extra[kLinearSolverSetups].second = static_cast<double>(impl.total.linear_solver_setups);
+  extra[kLastOrder].second = order;
+  extra[kLastStepSize].second = h_last;
+  extra[kRestarts].second = static_cast<double>(impl.restarts);
+  extra[kWarnings].second = static_cast<double>(impl.warnings);
+}
+
+void CvodeIntegrator::ThrowCvodeFailure(int flag, double t) {
+  std::string message = "integrator '" + name() + "': CVODE failed at t = " + FormatDouble(t, 17) + " s with " +
+                        FlagName(flag) + " (flag " + std::to_string(flag) + ")";
+  if (!impl_->message.empty()) message += ": " + impl_->message;
+  throw SimulationError(message, t, system().GetPath());
+}
+
+void CvodeIntegrator::DoStep(double t_stop) {
+  if (num_states() == 0) {  // nothing to integrate: time just advances
+    AcceptStep(t_stop, context().get_continuous_state());
+    return;
+  }
+  Impl& impl = *impl_;
+  // Restart after Reset(), after a failure, or when the context no longer holds
+  // the point CVODE's history ends at (someone changed time or state). A clock
+  // moved by a few ulps over a negligible gap keeps the history: CVODE simply
+  // continues from its own time, which is the more accurate choice.
+  if (impl.needs_restart || !internal::IsSameTime(context().get_time(), impl.t_last) ||
+      context().get_continuous_state() != impl.x_last) {
+    Restart();
+  }
+  if (t_stop != impl.counted_t_stop) {
+    impl.counted_t_stop = t_stop;
+    impl.steps_toward_t_stop = 0;
+  }
+  if (impl.steps_toward_t_stop >= options_.max_num_steps) {
+    sunrealtype h = 0.0;
+    CVodeGetLastStep(impl.mem, &h);
+    throw SimulationError("integrator '" + name() + "': CV_TOO_MUCH_WORK at t = " + FormatDouble(impl.t_last, 17) +
+                              " s: max_num_steps = " + std::to_string(options_.max_num_steps) +
+                              " internal steps taken toward t_stop = " + FormatDouble(t_stop, 17) +
+                              " s without reaching it (last step " + FormatDouble(h, 3) + " s)",
+                          impl.t_last, system().GetPath());
+  }
+  ++impl.steps_toward_t_stop;
+
+  // CVODE refuses to start on an interval within a few rounding errors of its
+  // start (CV_TOO_CLOSE); such slivers (two event times computed differently) are
+  // bridged by one Euler step, whose error O(h²) is far below any tolerance.
+  const double t = impl.t_last;
+  if (impl.fresh && t_stop - t <= 4.0 * std::numeric_limits<double>::epsilon() *
+                                       std::max(std::abs(t), std::abs(t_stop))) {
+    TinyStep(t_stop);
+    return;
+  }
+
+  impl.message.clear();
+  int flag = CVodeSetStopTime(impl.mem, t_stop);
+  if (flag < 0) {
+    impl.needs_restart = true;
+    ThrowCvodeFailure(flag, t);
+  }
+  sunrealtype t_reached = t;
+  flag = CVode(impl.mem, t_stop, impl.y, &t_reached, CV_ONE_STEP);
+  UpdateStatistics();
+
+  if (impl.pending != nullptr || flag < 0) {
+    // Put the context back to the last accepted point (the callbacks left it at
+    // a trial state) and restart CVODE there should the caller go on.
+    impl.needs_restart = true;
+    context().SetTime(impl.t_last);
+    context().get_mutable_continuous_state() = impl.x_last;
+    if (impl.pending != nullptr) {
+      std::exception_ptr pending = impl.pending;
+      impl.pending = nullptr;
+      std::rethrow_exception(pending);
+    }
+    ThrowCvodeFailure(flag, t);
+  }
+  impl.fresh = false;
+  // At the stop time CVODE returns t_stop itself (interpolating the state there);
+  // the comparison guards the contract should it ever return a rounded time.
+  const double t_new = (flag == CV_TSTOP_RETURN || t_reached >= t_stop) ? t_stop : t_reached;
+  impl.x_last = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(impl.y), impl.n);
+  impl.t_last = t_new;
+  AcceptStep(t_new, impl.x_last);
+}
+
+}  // namespace rled

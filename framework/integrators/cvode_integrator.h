@@ -1,0 +1,101 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "rled/framework/integrators/integrator.h"
+
+namespace rled {
+
+/// Settings of CvodeIntegrator. Zero means "CVODE's default" where noted.
+struct CvodeOptions {
+  /// kBdf: variable-order BDF (orders 1–5) with Newton iteration and a dense direct
+  /// linear solver — for stiff systems. kAdams: Adams–Moulton (orders 1–12) with
+  /// fixed-point iteration — for smooth non-stiff systems, no Jacobian, no linear
+  /// algebra, cheap per step.
+  enum class Method { kBdf, kAdams } method = Method::kBdf;
+  /// CVODE's local error test: the weighted RMS norm of the local error with
+  /// weights 1/(rtol·|y_i| + atol) is at most 1.
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-9;
+  /// Largest step (s); 0: no limit.
+  double max_step = 0.0;
+  /// First step (s) after Initialize() and every Reset(); 0: CVODE's estimate.
+  double initial_step = 0.0;
+  /// Most internal steps toward one t_stop (over consecutive Step() calls with the
+  /// same t_stop) before an rled::SimulationError naming CV_TOO_MUCH_WORK. This is
+  /// CVODE's mxstep ("steps per output interval") carried over to one-step mode,
+  /// where CVODE itself would never count past one.
+  long max_num_steps = 100000;
+  /// Highest order; 0: the method's maximum (5 for BDF, 12 for Adams). Lower it
+  /// (e.g. 2 for BDF) when the system has eigenvalues near the imaginary axis.
+  int max_order = 0;
+  /// J = ∂f/∂x at (t, x), written into the n×n `jacobian`, with the other inputs
+  /// and the discrete state as in the context. Empty: CVODE approximates J by
+  /// finite differences, n derivative evaluations each time. Used by kBdf only
+  /// (fixed-point iteration needs no Jacobian).
+  std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> jacobian)>
+      jacobian = {};
+};
+
+/// SUNDIALS CVODE (Hindmarsh et al., ACM TOMS 31, 2005): variable-order,
+/// variable-step linear multistep methods, BDF for stiff systems, Adams for
+/// non-stiff ones.
+///
+/// One Step() is one internal CVODE step (CV_ONE_STEP) with t_stop as CVODE's stop
+/// time, so a step never passes t_stop and ends on it exactly when it reaches it.
+/// Reset() (after discrete updates) restarts CVODE at order 1 from the context's
+/// time and state (CVodeReInit); the integrator also restarts by itself when it
+/// finds that the context's time or continuous state was changed from outside.
+///
+/// Errors: an exception thrown by the system's derivatives (or by the user
+/// Jacobian) is caught before it can unwind through CVODE's C code and rethrown,
+/// unchanged, from Step(). A CVODE failure becomes an rled::SimulationError with
+/// CVODE's flag name (e.g. CV_TOO_MUCH_ACC, CV_CONV_FAILURE), its message and the
+/// time; the context is then left at the last accepted time and state.
+///
+/// Statistics: `steps` counts Step() calls (= CVODE's internal steps, except for
+/// tiny stop intervals right after a restart, which are bridged by one explicit
+/// Euler step); `rejected_steps` counts CVODE's error-test failures plus nonlinear
+/// convergence failures; `derivative_evaluations` counts every evaluation of f,
+/// including those CVODE spends on finite-difference Jacobians. `extra` holds
+/// CVODE's own counters summed over restarts (see docs/integrators.md).
+///
+/// All SUNDIALS memory is created in Initialize(); Step() does not allocate.
+class CvodeIntegrator final : public Integrator {
+ public:
+  /// Throws std::invalid_argument naming the option for invalid options.
+  explicit CvodeIntegrator(CvodeOptions options = {});
+  ~CvodeIntegrator() override;
+
+  /// "cvode-bdf" or "cvode-adams".
+  std::string name() const override;
+  bool is_error_controlled() const override { return true; }
+  const CvodeOptions& options() const { return options_; }
+
+ private:
+  struct Impl;  // the SUNDIALS objects, kept out of this header
+
+  void DoInitialize() override;
+  void DoReset() override;
+  void DoStep(double t_stop) override;
+
+  // Restarts CVODE at the context's time and state.
+  void Restart();
+  // Bridges an interval too short for CVODE to start on with one Euler step.
+  void TinyStep(double t_stop);
+  // Adds CVODE's counters since the last call to the statistics.
+  void UpdateStatistics();
+  [[noreturn]] void ThrowCvodeFailure(int flag, double t);
+
+  // Called by CVODE (C linkage-compatible static functions, see the .cc).
+  friend struct CvodeCallbacks;
+
+  CvodeOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rled

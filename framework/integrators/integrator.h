@@ -1,0 +1,98 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace rled {
+
+class Context;
+class System;
+
+/// Counters every integrator keeps; `extra` holds method-specific ones (e.g. CVODE's
+/// Newton iterations) as name/value pairs.
+struct IntegratorStatistics {
+  long steps = 0;
+  long rejected_steps = 0;
+  long derivative_evaluations = 0;
+  std::vector<std::pair<std::string, double>> extra;
+};
+
+/// Advances the continuous state of a system's root context, x_c' = f(t, x_c), with
+/// discrete state and inputs held. The Simulator owns one and calls, in this order:
+/// Initialize() once, then Step() repeatedly, and Reset() after every discontinuity
+/// (a discrete update or a state change from outside) so that multistep or FSAL
+/// methods forget their history.
+///
+/// Every derivative evaluation goes through EvalDerivatives(), which counts it and
+/// stops the run with an rled::SimulationError naming the system, the state and the
+/// time when a derivative is NaN or Inf.
+class Integrator {
+ public:
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+  virtual ~Integrator();
+
+  /// "rk4", "dopri54", "cvode-bdf", ...
+  virtual std::string name() const = 0;
+  /// True for methods whose step size adapts to an error estimate.
+  virtual bool is_error_controlled() const { return false; }
+
+  /// Binds to `system` and its root `context`, sizes every buffer (the only
+  /// allocations), and resets statistics.
+  void Initialize(const System& system, Context* context);
+  /// Forgets history after a discontinuity at the context's current time and state.
+  void Reset() { DoReset(); }
+
+  /// Advances the context from its time t toward `t_stop` > t by one step, never
+  /// past it; on return the context holds the new time and state (t_stop exactly
+  /// when the step reaches it).
+  void Step(double t_stop);
+
+  const IntegratorStatistics& get_statistics() const { return statistics_; }
+  bool is_initialized() const { return system_ != nullptr; }
+
+ protected:
+  Integrator() = default;
+
+  virtual void DoInitialize() {}
+  virtual void DoReset() {}
+  virtual void DoStep(double t_stop) = 0;
+
+  /// xdot = f(t, x): sets the context's time and continuous state, evaluates, counts,
+  /// and checks that every derivative is finite.
+  void EvalDerivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                       Eigen::Ref<Eigen::VectorXd> xdot);
+  /// Stores an accepted step's result into the context (and counts the step).
+  void AcceptStep(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
+  void CountRejectedStep() { ++statistics_.rejected_steps; }
+
+  const System& system() const { return *system_; }
+  Context& context() { return *context_; }
+  const Context& context() const { return *context_; }
+  int num_states() const { return num_states_; }
+  IntegratorStatistics& mutable_statistics() { return statistics_; }
+
+ private:
+  const System* system_ = nullptr;
+  Context* context_ = nullptr;
+  int num_states_ = 0;
+  IntegratorStatistics statistics_;
+};
+
+/// Fixed-step methods share a step size h; a step is min(h, t_stop − t).
+class FixedStepIntegrator : public Integrator {
+ public:
+  double step_size() const { return step_size_; }
+
+ protected:
+  /// `step_size` > 0 and finite, or std::invalid_argument naming the integrator.
+  FixedStepIntegrator(const char* name, double step_size);
+
+ private:
+  double step_size_;
+};
+
+}  // namespace rled

@@ -1,0 +1,7 @@
+# Integrator sources, relative to framework/.
+list(APPEND RLED_FRAMEWORK_SOURCES
+  integrators/explicit_euler_integrator.cc
+  integrators/runge_kutta4_integrator.cc
+  integrators/dormand_prince54_integrator.cc
+  integrators/cvode_integrator.cc
+)

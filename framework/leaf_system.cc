@@ -1,0 +1,158 @@
+#include "rled/framework/leaf_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace rled {
+
+LeafSystem::LeafSystem(std::string name) : System(std::move(name)) {}
+
+const InputPort& LeafSystem::DeclareInputPort(std::string name, int size) {
+  return AddInputPort(std::move(name), size);
+}
+
+const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, OutputCalc calc,
+                                                PortDependencies depends_on) {
+  if (!calc) {
+    throw std::invalid_argument("DeclareOutputPort: output '" + name + "' of '" + get_name() +
+                                "' has no calc function");
+  }
+  for (int input : depends_on.inputs()) {
+    if (input < 0 || input >= num_input_ports()) {
+      throw std::invalid_argument("DeclareOutputPort: output '" + name + "' of '" + get_name() +
+                                  "' depends on input " + std::to_string(input) + ", but only " +
+                                  std::to_string(num_input_ports()) +
+                                  " inputs are declared so far (declare inputs first)");
+    }
+  }
+  const OutputPort& port = AddOutputPort(std::move(name), size);
+  output_calcs_.push_back(std::move(calc));
+  output_dependencies_.push_back(std::move(depends_on));
+  return port;
+}
+
+int LeafSystem::DeclareContinuousState(const Eigen::Ref<const Eigen::VectorXd>& initial,
+                                       std::vector<std::string> names) {
+  if (!names.empty() && static_cast<Eigen::Index>(names.size()) != initial.size()) {
+    throw std::invalid_argument("DeclareContinuousState: '" + get_name() + "' gives " +
+                                std::to_string(names.size()) + " names for " + std::to_string(initial.size()) +
+                                " states");
+  }
+  const int offset = static_cast<int>(initial_continuous_.size());
+  initial_continuous_.conservativeResize(offset + initial.size());
+  initial_continuous_.tail(initial.size()) = initial;
+  for (Eigen::Index i = 0; i < initial.size(); ++i) {
+    continuous_names_.push_back(names.empty() ? "x" + std::to_string(offset + i) : names[static_cast<std::size_t>(i)]);
+  }
+  set_num_continuous_states(static_cast<int>(initial_continuous_.size()));
+  return offset;
+}
+
+int LeafSystem::DeclareDiscreteState(const Eigen::Ref<const Eigen::VectorXd>& initial) {
+  const int offset = static_cast<int>(initial_discrete_.size());
+  initial_discrete_.conservativeResize(offset + initial.size());
+  initial_discrete_.tail(initial.size()) = initial;
+  set_num_discrete_states(static_cast<int>(initial_discrete_.size()));
+  return offset;
+}
+
+void LeafSystem::CheckPeriod(const char* what, double period, double offset) const {
+  if (!(period > 0.0) || !std::isfinite(period)) {
+    throw std::invalid_argument(std::string(what) + ": '" + get_name() + "' has period " + std::to_string(period) +
+                                " s; a period is positive and finite");
+  }
+  if (!(offset >= 0.0) || !std::isfinite(offset)) {
+    throw std::invalid_argument(std::string(what) + ": '" + get_name() + "' has offset " + std::to_string(offset) +
+                                " s; an offset is non-negative and finite");
+  }
+}
+
+void LeafSystem::DeclarePeriodicDiscreteUpdate(double period, double offset, DiscreteUpdateHandler handler) {
+  CheckPeriod("DeclarePeriodicDiscreteUpdate", period, offset);
+  periodic_updates_.push_back({period, offset, std::move(handler)});
+}
+
+void LeafSystem::DeclarePeriodicPublish(double period, double offset, PublishHandler handler) {
+  CheckPeriod("DeclarePeriodicPublish", period, offset);
+  periodic_publishes_.push_back({period, offset, std::move(handler)});
+}
+
+void LeafSystem::DeclarePerStepPublish(PublishHandler handler) { per_step_publishes_.push_back(std::move(handler)); }
+
+bool LeafSystem::HasDirectFeedthrough(int input, int output) const {
+  get_input_port(input);  // range checks with a clear message
+  get_output_port(output);
+  const PortDependencies& deps = output_dependencies_[static_cast<std::size_t>(output)];
+  if (deps.all_inputs()) return true;
+  return std::find(deps.inputs().begin(), deps.inputs().end(), input) != deps.inputs().end();
+}
+
+std::string LeafSystem::DescribeContinuousState(int index) const {
+  return "state '" + continuous_names_.at(static_cast<std::size_t>(index)) + "' (index " + std::to_string(index) +
+         " of '" + GetPath() + "')";
+}
+
+void LeafSystem::DoCalcTimeDerivatives(const Context&, Eigen::Ref<Eigen::VectorXd> derivatives) const {
+  if (derivatives.size() != 0) {
+    throw std::logic_error("'" + GetPath() + "' declares " + std::to_string(derivatives.size()) +
+                           " continuous states but does not override DoCalcTimeDerivatives");
+  }
+}
+
+std::unique_ptr<Context> LeafSystem::DoMakeContext() const {
+  std::unique_ptr<Context> context = NewContext(this, num_input_ports());
+  context->records_ = records_;
+  return context;
+}
+
+void LeafSystem::DoSetDefaultState(Context* context) const {
+  context->get_mutable_continuous_state() = initial_continuous_;
+  context->get_mutable_discrete_state() = initial_discrete_;
+}
+
+void LeafSystem::DoCalcOutput(const Context& context, int port, Eigen::Ref<Eigen::VectorXd> out) const {
+  output_calcs_[static_cast<std::size_t>(port)](context, out);
+}
+
+double LeafSystem::DoGetNextEventTime(double time) const {
+  double next = std::numeric_limits<double>::infinity();
+  for (const auto& e : periodic_updates_) next = std::min(next, NextPeriodicTime(e.period, e.offset, time));
+  for (const auto& e : periodic_publishes_) next = std::min(next, NextPeriodicTime(e.period, e.offset, time));
+  return next;
+}
+
+bool LeafSystem::DoHasDiscreteUpdateAt(double time) const {
+  for (const auto& e : periodic_updates_) {
+    if (IsPeriodicTime(e.period, e.offset, time)) return true;
+  }
+  return false;
+}
+
+void LeafSystem::DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
+  const double t = context.get_time();
+  for (const auto& e : periodic_updates_) {
+    if (IsPeriodicTime(e.period, e.offset, t)) e.handler(context, next);
+  }
+}
+
+void LeafSystem::DoPublish(const Context& context, bool per_step) const {
+  const double t = context.get_time();
+  for (const auto& e : periodic_publishes_) {
+    if (IsPeriodicTime(e.period, e.offset, t)) e.handler(context);
+  }
+  if (per_step) {
+    for (const auto& handler : per_step_publishes_) handler(context);
+  }
+}
+
+bool LeafSystem::DoHasPublishAt(double time, bool per_step) const {
+  if (per_step && !per_step_publishes_.empty()) return true;
+  for (const auto& e : periodic_publishes_) {
+    if (IsPeriodicTime(e.period, e.offset, time)) return true;
+  }
+  return false;
+}
+
+}  // namespace rled

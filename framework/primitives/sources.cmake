@@ -1,0 +1,13 @@
+# Primitive block sources, relative to framework/.
+list(APPEND RLED_FRAMEWORK_SOURCES
+  primitives/adder.cc
+  primitives/constant_source.cc
+  primitives/demultiplexer.cc
+  primitives/gain.cc
+  primitives/multiplexer.cc
+  primitives/saturation.cc
+  primitives/time_function_source.cc
+  primitives/vector_log.cc
+  primitives/vector_logger.cc
+  primitives/zero_order_hold.cc
+)

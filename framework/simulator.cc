@@ -1,0 +1,171 @@
+#include "rled/framework/simulator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "rled/framework/error.h"
+#include "rled/framework/integrators/dormand_prince54_integrator.h"
+
+namespace rled {
+namespace {
+
+std::string FormatTime(double t) {
+  std::ostringstream s;
+  s.precision(17);
+  s << t;
+  return s.str();
+}
+
+// Two times closer than this are the same stop: integrating across a gap of a few
+// ulps would only produce a degenerate step.
+bool SameTime(double a, double b) {
+  return std::abs(a - b) <= 8.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(a));
+}
+
+class WallClock {
+ public:
+  explicit WallClock(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~WallClock() { *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+Simulator::Simulator(const System& system, std::unique_ptr<Context> context)
+    : system_(system), context_(context ? std::move(context) : system.CreateDefaultContext()) {
+  system_.ValidateContext(*context_);
+  if (!context_->is_root()) {
+    throw std::logic_error("Simulator: needs a root context, got a subcontext of '" + system_.GetPath() + "'");
+  }
+  integrator_ = std::make_unique<DormandPrince54Integrator>();
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::SetIntegrator(std::unique_ptr<Integrator> integrator) {
+  if (integrator == nullptr) throw std::invalid_argument("Simulator::SetIntegrator: null integrator");
+  integrator_ = std::move(integrator);
+  initialized_ = false;
+}
+
+void Simulator::AddObserver(Observer observer, double period) {
+  if (!observer) throw std::invalid_argument("Simulator::AddObserver: empty observer");
+  if (!(period >= 0.0) || !std::isfinite(period)) {
+    throw std::invalid_argument("Simulator::AddObserver: period = " + std::to_string(period) +
+                                " s; use 0 for every step or a positive period");
+  }
+  if (period == 0.0) {
+    per_step_observers_.push_back(std::move(observer));
+  } else {
+    periodic_observers_.push_back({std::move(observer), period});
+  }
+}
+
+void Simulator::Initialize() {
+  WallClock clock(&wall_time_s_);
+  wall_time_s_ = 0.0;
+  discrete_updates_ = 0;
+  start_time_ = context_->get_time();
+  if (!std::isfinite(start_time_)) {
+    throw std::invalid_argument("Simulator::Initialize: the context's time is " + FormatTime(start_time_));
+  }
+  discrete_scratch_.resize(system_.num_discrete_states());
+  integrator_->Initialize(system_, context_.get());
+  CheckFinite("at initialization");
+  initialized_ = true;
+  PublishAndObserve(/*per_step=*/true);
+}
+
+void Simulator::CheckFinite(const char* when) const {
+  const auto xc = context_->get_continuous_state();
+  for (Eigen::Index i = 0; i < xc.size(); ++i) {
+    if (!std::isfinite(xc[i])) {
+      throw SimulationError(system_.DescribeContinuousState(static_cast<int>(i)) + " is " +
+                                (std::isnan(xc[i]) ? "NaN" : "infinite") + " " + when + ", t = " +
+                                FormatTime(context_->get_time()) + " s",
+                            context_->get_time(), system_.GetPath());
+    }
+  }
+  const auto xd = context_->get_discrete_state();
+  for (Eigen::Index i = 0; i < xd.size(); ++i) {
+    if (!std::isfinite(xd[i])) {
+      throw SimulationError("discrete state " + std::to_string(i) + " of '" + system_.GetPath() + "' is " +
+                                (std::isnan(xd[i]) ? "NaN" : "infinite") + " " + when + ", t = " +
+                                FormatTime(context_->get_time()) + " s",
+                            context_->get_time(), system_.GetPath());
+    }
+  }
+}
+
+void Simulator::PublishAndObserve(bool per_step) {
+  const double t = context_->get_time();
+  if (system_.HasPublishAt(t, per_step)) system_.Publish(*context_, per_step);
+  if (per_step) {
+    for (const auto& observer : per_step_observers_) observer(*context_);
+  }
+  for (const auto& entry : periodic_observers_) {
+    if (System::IsPeriodicTime(entry.period, 0.0, t)) entry.observer(*context_);
+  }
+}
+
+double Simulator::NextStopTime(double t, double t_final) const {
+  double stop = std::min(t_final, system_.GetNextEventTime(t));
+  for (const auto& entry : periodic_observers_) stop = std::min(stop, System::NextPeriodicTime(entry.period, 0.0, t));
+  return stop;
+}
+
+void Simulator::AdvanceTo(double t_final) {
+  if (!initialized_) Initialize();
+  WallClock clock(&wall_time_s_);
+  Context& context = *context_;
+  if (!(t_final >= context.get_time())) {
+    throw std::invalid_argument("Simulator::AdvanceTo(" + FormatTime(t_final) + "): the time is already " +
+                                FormatTime(context.get_time()) + " s");
+  }
+  while (context.get_time() < t_final) {
+    const double t = context.get_time();
+    // 1. Discrete updates due now, all computed from the state before any is applied.
+    if (system_.HasDiscreteUpdateAt(t)) {
+      discrete_scratch_ = context.get_discrete_state();
+      system_.CalcDiscreteUpdate(context, discrete_scratch_);
+      context.get_mutable_discrete_state() = discrete_scratch_;
+      ++discrete_updates_;
+      CheckFinite("after a discrete update");
+      integrator_->Reset();
+    }
+    // 2. One integration step toward the next stop, landing on it exactly.
+    const double t_stop = NextStopTime(t, t_final);
+    if (system_.num_continuous_states() == 0 || SameTime(t, t_stop)) {
+      context.SetTime(t_stop);  // nothing to integrate, or a gap of a few ulps
+    } else {
+      integrator_->Step(t_stop);
+      // 3. The integrator checks derivatives; the state is checked here.
+      CheckFinite("after an integration step");
+    }
+    // 4. Observe the new time.
+    PublishAndObserve(/*per_step=*/true);
+  }
+}
+
+SimulatorStatistics Simulator::get_statistics() const {
+  SimulatorStatistics stats;
+  const IntegratorStatistics& integ = integrator_->get_statistics();
+  stats.integrator = integrator_->name();
+  stats.steps = integ.steps;
+  stats.rejected_steps = integ.rejected_steps;
+  stats.derivative_evaluations = integ.derivative_evaluations;
+  stats.discrete_updates = discrete_updates_;
+  stats.simulated_time_s = context_->get_time() - start_time_;
+  stats.wall_time_s = wall_time_s_;
+  stats.extra = integ.extra;
+  return stats;
+}
+
+}  // namespace rled

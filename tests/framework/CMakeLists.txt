@@ -1,0 +1,9 @@
+# One test executable per framework class.
+foreach(name diagram diagram_builder leaf_system simulator)
+  rled_add_test(${name}_test SOURCES ${name}_test.cc LIBS rled::framework GTest::gmock)
+endforeach()
+add_subdirectory(integrators)
+add_subdirectory(primitives)
+rled_add_test(allocation_test
+  SOURCES allocation_test.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
+  LIBS rled::framework rled::diagrams)

@@ -1,0 +1,49 @@
+// No heap allocation in a simulation step after initialization (issue 2): the
+// simulator, every integrator, the diagram and the primitives, counted through a
+// replaced global operator new.
+
+#include <gtest/gtest.h>
+
+#include "rled/diagrams/pendulum_demo.h"
+#include "rled/framework/integrators/integrator_factory.h"
+#include "rled/framework/primitives/vector_logger.h"
+#include "rled/framework/simulator.h"
+#include "rled/tests/support/allocation_counter.h"
+
+namespace rled {
+namespace {
+
+class AllocationTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AllocationTest, NoAllocationPerStepAfterInitialization) {
+  diagrams::PendulumDemoOptions options;
+  options.log_period_s = 0.01;
+  auto diagram = diagrams::BuildPendulumDemo(options);
+  Simulator simulator(*diagram);
+  IntegratorSettings settings;
+  settings.step_size = 1e-3;
+  simulator.SetIntegrator(MakeIntegrator(GetParam(), settings));
+  // A logger whose log is reserved for the whole run allocates nothing either.
+  const auto& logger = dynamic_cast<const VectorLogger&>(diagram->GetSubsystemByName("logger"));
+  logger.FindMutableLog(*diagram, &simulator.get_mutable_context()).Reserve(1000);
+  simulator.Initialize();
+  simulator.AdvanceTo(0.05);  // warm up: first steps may size lazily-grown buffers
+  const long steps_before = simulator.get_statistics().steps;
+  testing::ScopedAllocationCount allocations;
+  simulator.AdvanceTo(2.0);
+  const std::size_t count = allocations.count();
+  const long steps = simulator.get_statistics().steps - steps_before;
+  ASSERT_GT(steps, 10);
+  EXPECT_EQ(count, 0u) << GetParam() << ": " << count << " allocations in " << steps << " steps";
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, AllocationTest,
+                         ::testing::Values("euler", "rk4", "dopri54", "cvode-bdf", "cvode-adams"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name) if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace rled

@@ -1,0 +1,134 @@
+#include "rled/framework/diagram.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/framework/diagram_builder.h"
+#include "rled/tests/framework/test_systems.h"
+
+namespace rled {
+namespace {
+
+using ::testing::ContainsRegex;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using testing::PassThrough;
+using testing::TestIntegrator;
+
+// u ─▶ [pass] ─▶ [int: x' = u] ─▶ y ;  and a second integrator fed by the first.
+std::unique_ptr<Diagram> MakeChain(const std::string& name) {
+  DiagramBuilder builder(name);
+  auto* pass = builder.AddSystem<PassThrough>("pass", 2);
+  auto* first = builder.AddSystem<TestIntegrator>("first", 2, 1.0);
+  auto* second = builder.AddSystem<TestIntegrator>("second", 2, 0.0);
+  builder.Connect(*pass, *first);
+  builder.Connect(*first, *second);
+  builder.ExportInput(pass->get_input_port(), "u");
+  builder.ExportOutput(first->get_output_port(), "x1");
+  builder.ExportOutput(second->get_output_port(), "x2");
+  return builder.Build();
+}
+
+TEST(DiagramTest, StateIsTheConcatenationOfSubsystemStates) {
+  auto diagram = MakeChain("chain");
+  EXPECT_EQ(diagram->num_continuous_states(), 4);
+  EXPECT_EQ(diagram->continuous_state_offset(1), 0);
+  EXPECT_EQ(diagram->continuous_state_offset(2), 2);
+  auto context = diagram->CreateDefaultContext();
+  EXPECT_EQ(context->get_continuous_state(), (Eigen::Vector4d() << 1, 1, 0, 0).finished());
+  // A subcontext is a view of the root's storage.
+  Context& first = diagram->GetMutableSubsystemContext(diagram->GetSubsystemByName("first"), context.get());
+  first.get_mutable_continuous_state()[1] = 5.0;
+  EXPECT_EQ(context->get_continuous_state()[1], 5.0);
+}
+
+TEST(DiagramTest, DerivativesAndOutputsFollowTheWiring) {
+  auto diagram = MakeChain("chain");
+  auto context = diagram->CreateDefaultContext();
+  diagram->get_input_port(0).FixValue(context.get(), Eigen::Vector2d(3.0, -4.0));
+  context->get_mutable_continuous_state() << 1.0, 2.0, 10.0, 20.0;
+  Eigen::VectorXd xdot(4);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  // first' = u, second' = first.
+  EXPECT_EQ(xdot, (Eigen::Vector4d() << 3.0, -4.0, 1.0, 2.0).finished());
+  EXPECT_EQ(diagram->get_output_port(0).Eval(*context), Eigen::Vector2d(1.0, 2.0));
+  EXPECT_EQ(diagram->get_output_port(1).Eval(*context), Eigen::Vector2d(10.0, 20.0));
+  EXPECT_FALSE(diagram->HasDirectFeedthrough(0, 0));
+  EXPECT_FALSE(diagram->HasDirectFeedthrough(0, 1));
+}
+
+TEST(DiagramTest, NestedDiagramIsASystem) {
+  DiagramBuilder builder("outer");
+  auto* inner = builder.AddSystem(MakeChain("inner"));
+  auto* feedback = builder.AddSystem<PassThrough>("feedback", 2);
+  // x1 of the inner chain fed back into its own input through a pass-through:
+  // legal, because x1 depends on state only.
+  builder.Connect(inner->GetOutputPort("x1"), feedback->get_input_port());
+  builder.Connect(feedback->get_output_port(), inner->GetInputPort("u"));
+  builder.ExportOutput(inner->GetOutputPort("x2"), "x2");
+  auto outer = builder.Build();
+  EXPECT_EQ(outer->num_continuous_states(), 4);
+  EXPECT_EQ(inner->GetPath(), "outer/inner");
+  EXPECT_EQ(inner->GetSubsystemByName("first").GetPath(), "outer/inner/first");
+
+  auto context = outer->CreateDefaultContext();
+  context->get_mutable_continuous_state() << 1.0, 2.0, 3.0, 4.0;
+  Eigen::VectorXd xdot(4);
+  outer->CalcTimeDerivatives(*context, xdot);
+  // first' = first (fed back), second' = first.
+  EXPECT_EQ(xdot, (Eigen::Vector4d() << 1.0, 2.0, 1.0, 2.0).finished());
+  EXPECT_EQ(outer->get_output_port(0).Eval(*context), Eigen::Vector2d(3.0, 4.0));
+  EXPECT_THAT(outer->DescribeContinuousState(3), HasSubstr("outer/inner/second"));
+}
+
+TEST(DiagramTest, ForeignContextIsRejectedNamingBothSystems) {
+  auto a = MakeChain("a");
+  auto b = MakeChain("b");
+  auto context_of_b = b->CreateDefaultContext();
+  Eigen::VectorXd xdot(4);
+  EXPECT_THAT([&] { a->CalcTimeDerivatives(*context_of_b, xdot); },
+              ThrowsMessage<std::logic_error>(ContainsRegex("a context made by system 'b' was passed to system 'a'")));
+  const System& first_of_a = a->GetSubsystemByName("first");
+  EXPECT_THAT([&] { a->GetSubsystemContext(first_of_a, context_of_b->get_subcontext(1)); },
+              ThrowsMessage<std::logic_error>(HasSubstr("made by system 'b/first' was passed to system 'a'")));
+}
+
+TEST(DiagramTest, UnfixedExportedInputIsAClearError) {
+  auto diagram = MakeChain("chain");
+  auto context = diagram->CreateDefaultContext();
+  Eigen::VectorXd xdot(4);
+  EXPECT_THAT([&] { diagram->CalcTimeDerivatives(*context, xdot); },
+              ThrowsMessage<std::logic_error>(
+                  ContainsRegex("input 'u' \\(0\\) of 'chain/pass' is neither connected nor fixed")));
+}
+
+TEST(DiagramTest, InternallyConnectedInputCannotBeFixed) {
+  auto diagram = MakeChain("chain");
+  auto context = diagram->CreateDefaultContext();
+  const System& first = diagram->GetSubsystemByName("first");
+  Context& sub = diagram->GetMutableSubsystemContext(first, context.get());
+  EXPECT_THAT([&] { first.get_input_port(0).FixValue(&sub, Eigen::Vector2d::Zero()); },
+              ThrowsMessage<std::logic_error>(HasSubstr("is connected inside its diagram")));
+}
+
+TEST(DiagramTest, GraphvizShowsSystemsPortsAndWires) {
+  auto diagram = MakeChain("chain");
+  const std::string dot = diagram->GetGraphvizString();
+  EXPECT_THAT(dot, HasSubstr("digraph \"chain\""));
+  EXPECT_THAT(dot, HasSubstr("s1 [shape=record, label=\"{{<u0> u}|first|{<y0> y}}\"]"));
+  EXPECT_THAT(dot, HasSubstr("s0:y0 -> s1:u0;"));
+  EXPECT_THAT(dot, HasSubstr("s1:y0 -> s2:u0;"));
+  EXPECT_THAT(dot, HasSubstr("in0 -> s0:u0;"));
+  EXPECT_THAT(dot, HasSubstr("s2:y0 -> out1;"));
+}
+
+TEST(DiagramTest, UnknownSubsystemListsTheNames) {
+  auto diagram = MakeChain("chain");
+  EXPECT_THAT([&] { diagram->GetSubsystemByName("third"); },
+              ThrowsMessage<std::out_of_range>(HasSubstr("has no subsystem 'third'; it has 'pass', 'first', 'second'")));
+  EXPECT_THAT([&] { diagram->GetInputPort("v"); },
+              ThrowsMessage<std::out_of_range>(HasSubstr("'chain' has no input port 'v'; its inputs are 'u'")));
+}
+
+}  // namespace
+}  // namespace rled

@@ -1,0 +1,424 @@
+#include "rled/framework/integrators/cvode_integrator.h"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/framework/error.h"
+#include "rled/framework/integrators/dormand_prince54_integrator.h"
+#include "rled/framework/simulator.h"
+#include "malloc_counter.h"
+#include "test_systems.h"
+
+namespace rled {
+namespace {
+
+using ::testing::ContainsRegex;
+using Method = CvodeOptions::Method;
+
+double Extra(const Integrator& integrator, const std::string& name) {
+  for (const auto& [key, value] : integrator.get_statistics().extra) {
+    if (key == name) return value;
+  }
+  ADD_FAILURE() << "no statistic " << name;
+  return std::nan("");
+}
+
+void RunTo(Integrator& integrator, const Context& context, double t_final) {
+  while (context.get_time() < t_final) integrator.Step(t_final);
+}
+
+// Robertson at t = 40 (Hairer & Wanner II, §IV.10, computed with tight tolerances).
+const Eigen::Vector3d kRobertsonAt40(0.7158270687, 9.185534764e-6, 0.2841637457);
+
+void ExpectRobertsonAt40(const Eigen::Ref<const Eigen::VectorXd>& y, double rel) {
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(y[i], kRobertsonAt40[i], rel * kRobertsonAt40[i]) << "component " << i;
+  }
+}
+
+struct CustomError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+TEST(CvodeIntegratorTest, NamesAndKind) {
+  EXPECT_EQ(CvodeIntegrator().name(), "cvode-bdf");
+  EXPECT_EQ(CvodeIntegrator({.method = Method::kAdams}).name(), "cvode-adams");
+  EXPECT_TRUE(CvodeIntegrator().is_error_controlled());
+}
+
+// The point of BDF: on a stiff problem an explicit method's step is bounded by
+// stability (h |λ| ≲ 3.3 with |λ| ~ 1e4 here), BDF's only by accuracy.
+TEST(CvodeIntegratorTest, BdfSolvesStiffRobertsonWithFarFewerStepsThanDormandPrince) {
+  test::Robertson system;
+  const double rtol = 1e-6, atol = 1e-10;
+
+  auto bdf_context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.relative_tolerance = rtol, .absolute_tolerance = atol});
+  bdf.Initialize(system, bdf_context.get());
+  RunTo(bdf, *bdf_context, 40.0);
+  ASSERT_EQ(bdf_context->get_time(), 40.0);
+
+  auto dopri_context = system.CreateDefaultContext();
+  DormandPrince54Integrator dopri({.relative_tolerance = rtol, .absolute_tolerance = atol});
+  dopri.Initialize(system, dopri_context.get());
+  RunTo(dopri, *dopri_context, 40.0);
+
+  const auto& b = bdf.get_statistics();
+  const auto& d = dopri.get_statistics();
+  const double step_ratio = static_cast<double>(d.steps) / static_cast<double>(b.steps);
+  const double evaluation_ratio =
+      static_cast<double>(d.derivative_evaluations) / static_cast<double>(b.derivative_evaluations);
+  RecordProperty("bdf_steps", std::to_string(b.steps));
+  RecordProperty("dopri_steps", std::to_string(d.steps));
+  RecordProperty("step_ratio", std::to_string(step_ratio));
+  RecordProperty("evaluation_ratio", std::to_string(evaluation_ratio));
+  EXPECT_GE(step_ratio, 10.0) << "bdf " << b.steps << " steps, dopri " << d.steps;
+  EXPECT_GE(evaluation_ratio, 10.0);
+
+  ExpectRobertsonAt40(bdf_context->get_continuous_state(), 1e-3);
+  ExpectRobertsonAt40(dopri_context->get_continuous_state(), 1e-3);
+  // Mass is conserved: y1 + y2 + y3 = 1.
+  EXPECT_NEAR(bdf_context->get_continuous_state().sum(), 1.0, 1e-9);
+}
+
+TEST(CvodeIntegratorTest, BdfRobertsonToLongTimes) {
+  test::Robertson system;
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.relative_tolerance = 1e-6, .absolute_tolerance = 1e-12});
+  bdf.Initialize(system, context.get());
+  RunTo(bdf, *context, 1e5);
+  // Hairer & Wanner's reference y1(1e5) ≈ 1.78e-2 (the y2 + y3 = 1 − y1 split follows).
+  EXPECT_NEAR(context->get_continuous_state()[0], 1.786592e-2, 1e-4);
+  EXPECT_LT(bdf.get_statistics().steps, 2000);
+}
+
+TEST(CvodeIntegratorTest, AdamsSolvesNonStiffOscillator) {
+  test::HarmonicOscillator system(2.0);
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator adams({.method = Method::kAdams, .relative_tolerance = 1e-9, .absolute_tolerance = 1e-12});
+  adams.Initialize(system, context.get());
+  RunTo(adams, *context, 10.0);
+  EXPECT_EQ(context->get_time(), 10.0);
+  EXPECT_LT((context->get_continuous_state() - system.Exact(10.0)).norm(), 1e-6);
+  // Fixed-point iteration: no Jacobian, no linear solver.
+  EXPECT_EQ(Extra(adams, "jacobian_evaluations"), 0);
+  EXPECT_EQ(Extra(adams, "fd_jacobian_rhs_evaluations"), 0);
+  EXPECT_GT(Extra(adams, "nonlinear_iterations"), 0);
+  EXPECT_GT(Extra(adams, "last_order"), 4);  // high order on a smooth problem
+}
+
+TEST(CvodeIntegratorTest, UserJacobianGivesSameAnswerWithFewerEvaluations) {
+  test::Robertson system;
+  const CvodeOptions fd_options{.relative_tolerance = 1e-6, .absolute_tolerance = 1e-10};
+  CvodeOptions jac_options = fd_options;
+  jac_options.jacobian = &test::Robertson::Jacobian;
+
+  auto fd_context = system.CreateDefaultContext();
+  CvodeIntegrator fd(fd_options);
+  fd.Initialize(system, fd_context.get());
+  RunTo(fd, *fd_context, 40.0);
+
+  auto jac_context = system.CreateDefaultContext();
+  CvodeIntegrator jac(jac_options);
+  jac.Initialize(system, jac_context.get());
+  RunTo(jac, *jac_context, 40.0);
+
+  ExpectRobertsonAt40(jac_context->get_continuous_state(), 1e-3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(jac_context->get_continuous_state()[i], fd_context->get_continuous_state()[i],
+                1e-4 * kRobertsonAt40[i]);
+  }
+  EXPECT_GT(Extra(jac, "jacobian_evaluations"), 0);
+  EXPECT_EQ(Extra(jac, "fd_jacobian_rhs_evaluations"), 0);
+  EXPECT_GT(Extra(fd, "fd_jacobian_rhs_evaluations"), 0);
+  EXPECT_LT(jac.get_statistics().derivative_evaluations, fd.get_statistics().derivative_evaluations);
+}
+
+// derivative_evaluations counts every f evaluation once: CVODE's own plus those of
+// its finite-difference Jacobians, summed over restarts.
+TEST(CvodeIntegratorTest, EvaluationCountIncludesFiniteDifferenceJacobians) {
+  test::Robertson system;
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf;
+  bdf.Initialize(system, context.get());
+  for (int k = 1; k <= 4; ++k) {
+    RunTo(bdf, *context, k * 10.0);
+    bdf.Reset();
+  }
+  const auto& stats = bdf.get_statistics();
+  EXPECT_EQ(Extra(bdf, "restarts"), 3);  // the last Reset() has not been acted on yet
+  EXPECT_EQ(stats.derivative_evaluations,
+            Extra(bdf, "integrator_rhs_evaluations") + Extra(bdf, "fd_jacobian_rhs_evaluations"));
+  EXPECT_GT(Extra(bdf, "fd_jacobian_rhs_evaluations"), 0);
+  EXPECT_EQ(stats.steps, Extra(bdf, "internal_steps"));
+  EXPECT_EQ(stats.rejected_steps, Extra(bdf, "error_test_failures") + Extra(bdf, "nonlinear_convergence_failures"));
+}
+
+TEST(CvodeIntegratorTest, ThrowingDerivativesPropagateTheOriginalException) {
+  bool fail = true;
+  test::FunctionSystem system(Eigen::VectorXd::Ones(2),
+                              [&fail](double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                      Eigen::Ref<Eigen::VectorXd> xdot) {
+                                if (fail && t > 0.5) throw CustomError("derivatives refused at t > 0.5");
+                                xdot = -x;
+                              });
+  for (const Method method : {Method::kBdf, Method::kAdams}) {
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator cvode({.method = method});
+    cvode.Initialize(system, context.get());
+    fail = true;
+    try {
+      RunTo(cvode, *context, 1.0);
+      FAIL() << "expected CustomError";
+    } catch (const CustomError& e) {
+      EXPECT_STREQ(e.what(), "derivatives refused at t > 0.5");
+    }
+    // Left at the last accepted point, from which the run can go on.
+    const double t = context->get_time();
+    EXPECT_LE(t, 0.5 + 1e-3);
+    EXPECT_NEAR(context->get_continuous_state()[0], std::exp(-t), 1e-5);
+    fail = false;
+    RunTo(cvode, *context, 1.0);
+    EXPECT_NEAR(context->get_continuous_state()[0], std::exp(-1.0), 1e-5);
+  }
+}
+
+TEST(CvodeIntegratorTest, ThrowingJacobianPropagatesTheOriginalException) {
+  test::Robertson system;
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.jacobian = [](double, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::MatrixXd>) {
+    throw CustomError("no Jacobian today");
+  }});
+  bdf.Initialize(system, context.get());
+  EXPECT_THROW(RunTo(bdf, *context, 1.0), CustomError);
+}
+
+TEST(CvodeIntegratorTest, NonFiniteJacobianIsASimulationError) {
+  test::Robertson system;
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.jacobian = [](double, const Eigen::Ref<const Eigen::VectorXd>&,
+                                      Eigen::Ref<Eigen::MatrixXd> J) {
+    J.setZero();
+    J(1, 2) = std::nan("");
+  }});
+  bdf.Initialize(system, context.get());
+  try {
+    RunTo(bdf, *context, 1.0);
+    FAIL() << "expected SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_THAT(e.what(), ContainsRegex("cvode-bdf.*user Jacobian has J\\(1, 2\\) = nan at t = "));
+  }
+}
+
+// A failure CVODE detects itself: an absolute tolerance far below what double
+// precision can deliver.
+TEST(CvodeIntegratorTest, CvodeFailureNamesTheFlagAndTime) {
+  test::ExponentialDecay system(1.0);
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.relative_tolerance = 0.0, .absolute_tolerance = 1e-300});
+  bdf.Initialize(system, context.get());
+  try {
+    RunTo(bdf, *context, 1.0);
+    FAIL() << "expected SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_THAT(e.what(), ContainsRegex("cvode-bdf.*CVODE failed at t = 0 s with CV_TOO_MUCH_ACC \\(flag -2\\): "
+                                        ".*too much accuracy requested"));
+    EXPECT_EQ(e.time(), 0.0);
+    EXPECT_EQ(e.system_path(), "decay");
+  }
+}
+
+TEST(CvodeIntegratorTest, MaxNumStepsTowardOneStopTime) {
+  test::HarmonicOscillator system(1.0);
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.max_num_steps = 50});
+  bdf.Initialize(system, context.get());
+  try {
+    RunTo(bdf, *context, 40.0);
+    FAIL() << "expected SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_THAT(e.what(), ContainsRegex("cvode-bdf.*CV_TOO_MUCH_WORK at t = .* s: max_num_steps = 50 internal "
+                                        "steps taken toward t_stop = 40 s without reaching it"));
+    EXPECT_EQ(e.time(), context->get_time());
+    EXPECT_GT(e.time(), 0.0);
+  }
+  EXPECT_EQ(bdf.get_statistics().steps, 50);
+  // The count is per stop time: many short intervals are fine.
+  auto context2 = system.CreateDefaultContext();
+  CvodeIntegrator bdf2({.max_num_steps = 50});
+  bdf2.Initialize(system, context2.get());
+  for (int k = 1; k <= 40; ++k) RunTo(bdf2, *context2, k * 1.0);
+  EXPECT_GT(bdf2.get_statistics().steps, 100);
+  EXPECT_LT((context2->get_continuous_state() - system.Exact(40.0)).norm(), 1e-3);
+}
+
+TEST(CvodeIntegratorTest, NeverPassesStopTimeAndLandsOnIt) {
+  test::HarmonicOscillator system(3.0);
+  for (const Method method : {Method::kBdf, Method::kAdams}) {
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator cvode({.method = method, .relative_tolerance = 1e-8, .absolute_tolerance = 1e-10});
+    cvode.Initialize(system, context.get());
+    for (int k = 1; k <= 37; ++k) {
+      const double t_stop = k * 0.1;
+      while (context->get_time() < t_stop) {
+        cvode.Step(t_stop);
+        ASSERT_LE(context->get_time(), t_stop);
+      }
+      ASSERT_EQ(context->get_time(), t_stop);  // bitwise
+    }
+    EXPECT_LT((context->get_continuous_state() - system.Exact(3.7)).norm(), 1e-5);
+    EXPECT_EQ(Extra(cvode, "restarts"), 0);  // landing on t_stop needs no restart
+  }
+}
+
+TEST(CvodeIntegratorTest, ResetAndOutsideChangesRestart) {
+  test::ExponentialDecay system(1.0);
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.relative_tolerance = 1e-8, .absolute_tolerance = 1e-12});
+  bdf.Initialize(system, context.get());
+  RunTo(bdf, *context, 0.5);
+  bdf.Reset();
+  bdf.Reset();  // lazily merged into one restart
+  RunTo(bdf, *context, 1.0);
+  EXPECT_EQ(Extra(bdf, "restarts"), 1);
+  // The Simulator moves the clock over gaps of a few ulps: no restart for that.
+  context->SetTime(std::nextafter(std::nextafter(1.0, 2.0), 2.0));
+  bdf.Step(1.5);
+  EXPECT_EQ(Extra(bdf, "restarts"), 1);
+  RunTo(bdf, *context, 1.5);
+  context->get_mutable_continuous_state()[0] = 2.0 * std::exp(-0.5);  // a jump from outside
+  RunTo(bdf, *context, 2.0);
+  EXPECT_EQ(Extra(bdf, "restarts"), 2);
+  EXPECT_NEAR(context->get_continuous_state()[0], 2.0 * std::exp(-1.0), 1e-6);
+}
+
+// Two stop times one ulp apart (e.g. an event and an observer time computed
+// differently): CVODE cannot start on such an interval; it is bridged exactly.
+TEST(CvodeIntegratorTest, TinyIntervalAfterRestartLandsExactly) {
+  test::ExponentialDecay system(1.0);
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf;
+  bdf.Initialize(system, context.get());
+  RunTo(bdf, *context, 1.0);
+  bdf.Reset();
+  const double t_next = std::nextafter(1.0, 2.0);
+  bdf.Step(t_next);
+  EXPECT_EQ(context->get_time(), t_next);
+  EXPECT_EQ(Extra(bdf, "euler_bridge_steps"), 1);
+  RunTo(bdf, *context, 2.0);
+  EXPECT_NEAR(context->get_continuous_state()[0], std::exp(-2.0), 1e-5);
+}
+
+TEST(CvodeIntegratorTest, OptionsReachCvode) {
+  test::HarmonicOscillator system(1.0);
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf({.max_step = 0.01, .initial_step = 1e-4, .max_order = 2});
+  bdf.Initialize(system, context.get());
+  bdf.Step(1.0);
+  EXPECT_EQ(context->get_time(), 1e-4);
+  RunTo(bdf, *context, 1.0);
+  EXPECT_LE(Extra(bdf, "last_step_size"), 0.01);
+  EXPECT_LE(Extra(bdf, "last_order"), 2);
+  EXPECT_GE(bdf.get_statistics().steps, 100);
+}
+
+TEST(CvodeIntegratorTest, RunsUnderTheSimulatorWithObserversAndReinitialization) {
+  test::HarmonicOscillator system(1.0);
+  Simulator simulator(system);
+  simulator.ResetIntegrator<CvodeIntegrator>(
+      CvodeOptions{.relative_tolerance = 1e-9, .absolute_tolerance = 1e-12});
+  int observed = 0;
+  bool on_grid = true;
+  simulator.AddObserver(
+      [&](const Context& c) {
+        ++observed;
+        on_grid = on_grid && std::abs(c.get_time() * 4.0 - std::round(c.get_time() * 4.0)) < 1e-12;
+      },
+      0.25);
+  simulator.AdvanceTo(5.0);
+  EXPECT_EQ(simulator.get_context().get_time(), 5.0);
+  EXPECT_LT((simulator.get_context().get_continuous_state() - system.Exact(5.0)).norm(), 1e-7);
+  EXPECT_GE(observed, 20);
+  EXPECT_TRUE(on_grid);
+  EXPECT_EQ(simulator.get_statistics().integrator, "cvode-bdf");
+  // Initializing again builds fresh CVODE memory.
+  simulator.get_mutable_context().SetTime(0.0);
+  simulator.get_mutable_context().SetContinuousState(Eigen::Vector2d(1.0, 0.0));
+  simulator.Initialize();
+  simulator.AdvanceTo(1.0);
+  EXPECT_LT((simulator.get_context().get_continuous_state() - system.Exact(1.0)).norm(), 1e-7);
+}
+
+TEST(CvodeIntegratorTest, InvalidOptionsNameTheOption) {
+  auto expect_invalid = [](CvodeOptions options, const char* pattern) {
+    try {
+      CvodeIntegrator cvode(std::move(options));
+      ADD_FAILURE() << "expected std::invalid_argument matching " << pattern;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), ContainsRegex(pattern));
+    }
+  };
+  expect_invalid({.relative_tolerance = -1e-6}, "cvode-bdf.*CvodeOptions::relative_tolerance = -1e-06");
+  expect_invalid({.absolute_tolerance = std::numeric_limits<double>::infinity()}, "absolute_tolerance = inf");
+  expect_invalid({.relative_tolerance = 0, .absolute_tolerance = 0}, "absolute_tolerance = 0.*positive");
+  expect_invalid({.max_step = -1}, "max_step = -1");
+  expect_invalid({.initial_step = std::nan("")}, "initial_step = nan");
+  expect_invalid({.max_step = 0.1, .initial_step = 1}, "initial_step = 1; it must not exceed max_step");
+  expect_invalid({.max_num_steps = 0}, "max_num_steps = 0");
+  expect_invalid({.max_order = 6}, "cvode-bdf.*max_order = 6; it must lie in \\[0, 5\\]");
+  expect_invalid({.method = Method::kAdams, .max_order = 13}, "cvode-adams.*max_order = 13.*\\[0, 12\\]");
+  EXPECT_NO_THROW(CvodeIntegrator({.method = Method::kAdams, .max_order = 12}));
+}
+
+// Step() allocates nothing with a user Jacobian or with Adams. CVODE's own
+// difference-quotient Jacobian (SUNDIALS 6.4 cvLsDenseDQJac) clones an empty
+// N_Vector each time it runs: three small mallocs per Jacobian evaluation (every
+// ~20 steps), outside rled's control; pass a Jacobian to avoid them.
+TEST(CvodeIntegratorTest, StepDoesNotAllocate) {
+  if (!test::MallocCounter::available()) GTEST_SKIP() << "no allocation counter on this platform";
+  {
+    test::MallocCounter sanity;
+    auto p = std::make_unique<Eigen::VectorXd>(10);
+    ASSERT_GT(sanity.count(), 0) << "the allocation counter counts nothing";
+  }
+  test::Robertson system;
+  for (const bool user_jacobian : {false, true}) {
+    for (const Method method : {Method::kBdf, Method::kAdams}) {
+      CvodeOptions options{.method = method};
+      if (user_jacobian) options.jacobian = &test::Robertson::Jacobian;
+      auto context = system.CreateDefaultContext();
+      CvodeIntegrator cvode(options);
+      cvode.Initialize(system, context.get());
+      cvode.Step(1.0);  // the first step initializes CVODE's solvers
+      const double jacobians_before = Extra(cvode, "jacobian_evaluations");
+      long allocations = 0;
+      {
+        test::MallocCounter counter;
+        for (int k = 1; k <= 20; ++k) {
+          RunTo(cvode, *context, k * 1e-3);
+          if (k % 5 == 0) cvode.Reset();  // CVodeReInit
+        }
+        allocations = counter.count();
+      }
+      const double jacobians = Extra(cvode, "jacobian_evaluations") - jacobians_before;
+      const std::string what = cvode.name() + (user_jacobian ? " with" : " without") + " a user Jacobian";
+      if (method == Method::kBdf) {
+        EXPECT_GT(jacobians, 1) << what;
+      }
+      if (method == Method::kBdf && !user_jacobian) {
+        EXPECT_LE(allocations, 3 * jacobians) << what;
+      } else {
+        EXPECT_EQ(allocations, 0) << what;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rled
