@@ -1,0 +1,5 @@
+# rled as an installed CMake package, used by a project outside this tree.
+add_test(NAME install.find_package_from_outside
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+set_tests_properties(install.find_package_from_outside PROPERTIES LABELS install TIMEOUT 300)
