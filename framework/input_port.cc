@@ -7,14 +7,10 @@
 
 namespace rled {
 
-const Eigen::VectorXd& InputPort::Eval(const Context& context) const {
-  if (&context.get_system() != system_) system_->ValidateContext(context);
-  const Eigen::VectorXd* source = context.get_input_source(index_);
-  if (source == nullptr) {
-    throw std::logic_error("Eval: " + Describe() +
-                           " is neither connected nor fixed (use FixValue() to test a block on its own)");
-  }
-  return *source;
+const Eigen::VectorXd& InputPort::EvalOrThrow(const Context& context) const {
+  system_->ValidateContext(context);  // throws for a foreign context
+  throw std::logic_error("Eval: " + Describe() +
+                         " is neither connected nor fixed (use FixValue() to test a block on its own)");
 }
 
 void InputPort::FixValue(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const {

@@ -4,9 +4,10 @@
 
 #include <Eigen/Core>
 
+#include "rled/framework/context.h"
+
 namespace rled {
 
-class Context;
 class System;
 
 /// A named, fixed-size vector input of a System. Owned by its system; obtained with
@@ -23,7 +24,13 @@ class InputPort {
 
   /// The value this input sees in `context` (the context of this port's system).
   /// Throws when the input is neither connected nor fixed.
-  const Eigen::VectorXd& Eval(const Context& context) const;
+  const Eigen::VectorXd& Eval(const Context& context) const {
+    // Inline fast path: every block reads its inputs on every evaluation.
+    if (&context.get_system() == system_) [[likely]] {
+      if (const Eigen::VectorXd* source = context.get_input_source(index_)) [[likely]] return *source;
+    }
+    return EvalOrThrow(context);
+  }
 
   /// Fixes this input's value in `context`, to evaluate the system on its own.
   void FixValue(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const;
@@ -32,6 +39,9 @@ class InputPort {
   std::string Describe() const;
 
  private:
+  // The slow path of Eval(): a foreign context or an input with no source.
+  [[noreturn]] const Eigen::VectorXd& EvalOrThrow(const Context& context) const;
+
   const System* system_;
   int index_;
   std::string name_;

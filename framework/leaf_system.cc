@@ -3,9 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace rled {
+namespace {
+
+// Shortest exact form: 1e-07 stays 1e-07 (std::to_string would print 0.000000).
+std::string FormatNumber(double value) {
+  std::ostringstream s;
+  s.precision(17);
+  s << value;
+  return s.str();
+}
+
+}  // namespace
 
 LeafSystem::LeafSystem(std::string name) : System(std::move(name)) {}
 
@@ -60,11 +72,11 @@ int LeafSystem::DeclareDiscreteState(const Eigen::Ref<const Eigen::VectorXd>& in
 
 void LeafSystem::CheckPeriod(const char* what, double period, double offset) const {
   if (!(period > 0.0) || !std::isfinite(period)) {
-    throw std::invalid_argument(std::string(what) + ": '" + get_name() + "' has period " + std::to_string(period) +
+    throw std::invalid_argument(std::string(what) + ": '" + get_name() + "' has period " + FormatNumber(period) +
                                 " s; a period is positive and finite");
   }
   if (!(offset >= 0.0) || !std::isfinite(offset)) {
-    throw std::invalid_argument(std::string(what) + ": '" + get_name() + "' has offset " + std::to_string(offset) +
+    throw std::invalid_argument(std::string(what) + ": '" + get_name() + "' has offset " + FormatNumber(offset) +
                                 " s; an offset is non-negative and finite");
   }
 }

@@ -34,20 +34,12 @@ std::string System::GetPath() const {
   return parent_ == nullptr ? name_ : parent_->GetPath() + "/" + name_;
 }
 
-const InputPort& System::get_input_port(int index) const {
-  if (index < 0 || index >= num_input_ports()) {
-    throw std::out_of_range("get_input_port: '" + GetPath() + "' has " + std::to_string(num_input_ports()) +
-                            " input ports (" + ListNames(input_ports_) + "), no index " + std::to_string(index));
-  }
-  return *input_ports_[static_cast<std::size_t>(index)];
-}
-
-const OutputPort& System::get_output_port(int index) const {
-  if (index < 0 || index >= num_output_ports()) {
-    throw std::out_of_range("get_output_port: '" + GetPath() + "' has " + std::to_string(num_output_ports()) +
-                            " output ports (" + ListNames(output_ports_) + "), no index " + std::to_string(index));
-  }
-  return *output_ports_[static_cast<std::size_t>(index)];
+void System::ThrowBadPortIndex(const char* operation, int index) const {
+  const bool input = std::string(operation) == "get_input_port";
+  throw std::out_of_range(std::string(operation) + ": '" + GetPath() + "' has " +
+                          std::to_string(input ? num_input_ports() : num_output_ports()) +
+                          (input ? " input ports (" + ListNames(input_ports_) : " output ports (" + ListNames(output_ports_)) +
+                          "), no index " + std::to_string(index));
 }
 
 const InputPort& System::get_input_port() const {

@@ -35,8 +35,14 @@ class System {
 
   int num_input_ports() const { return static_cast<int>(input_ports_.size()); }
   int num_output_ports() const { return static_cast<int>(output_ports_.size()); }
-  const InputPort& get_input_port(int index) const;
-  const OutputPort& get_output_port(int index) const;
+  const InputPort& get_input_port(int index) const {
+    if (index >= 0 && index < num_input_ports()) [[likely]] return *input_ports_[static_cast<std::size_t>(index)];
+    ThrowBadPortIndex("get_input_port", index);
+  }
+  const OutputPort& get_output_port(int index) const {
+    if (index >= 0 && index < num_output_ports()) [[likely]] return *output_ports_[static_cast<std::size_t>(index)];
+    ThrowBadPortIndex("get_output_port", index);
+  }
   /// The only input (output) port; throws unless there is exactly one.
   const InputPort& get_input_port() const;
   const OutputPort& get_output_port() const;
@@ -120,6 +126,8 @@ class System {
  private:
   friend class Diagram;
   friend class DiagramBuilder;
+
+  [[noreturn]] void ThrowBadPortIndex(const char* operation, int index) const;
 
   std::string name_;
   const Diagram* parent_ = nullptr;

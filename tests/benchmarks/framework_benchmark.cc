@@ -28,14 +28,23 @@
 namespace rled {
 namespace {
 
-std::unique_ptr<Diagram> MakeGainChain(int num_gains, int width) {
+// A chain of N blocks: rled::Gain (declared with a lambda), or a pass-through block
+// declared with a member-function pointer, as a user's block would be.
+enum class ChainBlock { kGain, kPassThrough };
+
+std::unique_ptr<Diagram> MakeChain(ChainBlock kind, int num_gains, int width) {
   DiagramBuilder builder("chain");
   const OutputPort* previous =
       &builder.AddSystem<ConstantSource>("source", Eigen::VectorXd::Constant(width, 1.0))->get_output_port();
   for (int k = 0; k < num_gains; ++k) {
-    auto* gain = builder.AddSystem<Gain>("gain" + std::to_string(k), 1.0 + 1e-6 * k, width);
-    builder.Connect(*previous, gain->get_input_port());
-    previous = &gain->get_output_port();
+    const System* block = nullptr;
+    if (kind == ChainBlock::kGain) {
+      block = builder.AddSystem<Gain>("gain" + std::to_string(k), 1.0 + 1e-6 * k, width);
+    } else {
+      block = builder.AddSystem<testing::PassThrough>("pass" + std::to_string(k), width);
+    }
+    builder.Connect(*previous, block->get_input_port());
+    previous = &block->get_output_port();
   }
   auto* integrator = builder.AddSystem<testing::TestIntegrator>("integrator", width);
   builder.Connect(*previous, integrator->get_input_port());
@@ -66,10 +75,10 @@ double HandWrittenChainNs(int num_gains, int width) {
   return (ThreadCpuNs() - start) / reps;
 }
 
-void BM_GainChainDerivatives(benchmark::State& state) {
+void ChainDerivatives(benchmark::State& state, ChainBlock kind) {
   const int num_gains = static_cast<int>(state.range(0));
   const int width = static_cast<int>(state.range(1));
-  auto diagram = MakeGainChain(num_gains, width);
+  auto diagram = MakeChain(kind, num_gains, width);
   auto context = diagram->CreateDefaultContext();
   Eigen::VectorXd xdot(diagram->num_continuous_states());
   const double start = ThreadCpuNs();
@@ -84,10 +93,13 @@ void BM_GainChainDerivatives(benchmark::State& state) {
   state.counters["vs_hand_written"] = ns_per_evaluation / hand_ns;
   state.SetLabel("blocks=" + std::to_string(num_gains) + " width=" + std::to_string(width));
 }
+void BM_GainChainDerivatives(benchmark::State& state) { ChainDerivatives(state, ChainBlock::kGain); }
+void BM_PassThroughChainDerivatives(benchmark::State& state) { ChainDerivatives(state, ChainBlock::kPassThrough); }
 BENCHMARK(BM_GainChainDerivatives)
     ->ArgsProduct({{1, 2, 4, 8, 16, 32, 64}, {1}})
     ->ArgsProduct({{64}, {6}})
     ->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_PassThroughChainDerivatives)->ArgsProduct({{3, 64}, {1, 6}})->Unit(benchmark::kNanosecond);
 
 void BM_PendulumDemoStep(benchmark::State& state) {
   auto diagram = diagrams::BuildPendulumDemo({});

@@ -4,6 +4,6 @@ foreach(name diagram diagram_builder leaf_system simulator)
 endforeach()
 add_subdirectory(integrators)
 add_subdirectory(primitives)
-rled_add_test(allocation_test
-  SOURCES allocation_test.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
+rled_add_test(simulator_allocation_test
+  SOURCES simulator_allocation_test.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
   LIBS rled::framework rled::diagrams)

@@ -12,7 +12,7 @@
 #include "rled/framework/error.h"
 #include "rled/framework/integrators/dormand_prince54_integrator.h"
 #include "rled/framework/simulator.h"
-#include "malloc_counter.h"
+#include "rled/tests/support/allocation_counter.h"
 #include "test_systems.h"
 
 namespace rled {
@@ -20,6 +20,7 @@ namespace {
 
 using ::testing::ContainsRegex;
 using Method = CvodeOptions::Method;
+using FdJacobian = CvodeOptions::FiniteDifferenceJacobian;
 
 double Extra(const Integrator& integrator, const std::string& name) {
   for (const auto& [key, value] : integrator.get_statistics().extra) {
@@ -373,33 +374,39 @@ TEST(CvodeIntegratorTest, InvalidOptionsNameTheOption) {
   expect_invalid({.max_num_steps = 0}, "max_num_steps = 0");
   expect_invalid({.max_order = 6}, "cvode-bdf.*max_order = 6; it must lie in \\[0, 5\\]");
   expect_invalid({.method = Method::kAdams, .max_order = 13}, "cvode-adams.*max_order = 13.*\\[0, 12\\]");
+  expect_invalid({.jacobian = &test::Robertson::Jacobian, .finite_difference_jacobian = FdJacobian::kCvode},
+                 "CvodeOptions::finite_difference_jacobian = kCvode; it must be kRled \\(the default\\) when a "
+                 "user jacobian is given");
+  expect_invalid({.finite_difference_jacobian = static_cast<FdJacobian>(7)}, "finite_difference_jacobian = 7");
   EXPECT_NO_THROW(CvodeIntegrator({.method = Method::kAdams, .max_order = 12}));
 }
 
-// Step() allocates nothing with a user Jacobian or with Adams. CVODE's own
+// Step() allocates nothing: with rled's finite-difference Jacobian (the default),
+// with a user Jacobian, with Adams, and across restarts (CVodeReInit). CVODE's own
 // difference-quotient Jacobian (SUNDIALS 6.4 cvLsDenseDQJac) clones an empty
-// N_Vector each time it runs: three small mallocs per Jacobian evaluation (every
-// ~20 steps), outside rled's control; pass a Jacobian to avoid them.
+// N_Vector each time it runs: three small mallocs per Jacobian evaluation.
 TEST(CvodeIntegratorTest, StepDoesNotAllocate) {
-  if (!test::MallocCounter::available()) GTEST_SKIP() << "no allocation counter on this platform";
+  if (!rled::testing::CountsMalloc()) GTEST_SKIP() << rled::testing::kMallocCountUnavailable;
   {
-    test::MallocCounter sanity;
+    rled::testing::ScopedAllocationCount sanity;
     auto p = std::make_unique<Eigen::VectorXd>(10);
-    ASSERT_GT(sanity.count(), 0) << "the allocation counter counts nothing";
+    ASSERT_GE(sanity.count(), 2u) << "the allocation counter misses operator new or malloc (Eigen's)";
   }
   test::Robertson system;
-  for (const bool user_jacobian : {false, true}) {
+  enum class Jacobian { kRled, kCvode, kUser };
+  for (const Jacobian jacobian : {Jacobian::kRled, Jacobian::kCvode, Jacobian::kUser}) {
     for (const Method method : {Method::kBdf, Method::kAdams}) {
       CvodeOptions options{.method = method};
-      if (user_jacobian) options.jacobian = &test::Robertson::Jacobian;
+      if (jacobian == Jacobian::kUser) options.jacobian = &test::Robertson::Jacobian;
+      if (jacobian == Jacobian::kCvode) options.finite_difference_jacobian = FdJacobian::kCvode;
       auto context = system.CreateDefaultContext();
       CvodeIntegrator cvode(options);
       cvode.Initialize(system, context.get());
       cvode.Step(1.0);  // the first step initializes CVODE's solvers
       const double jacobians_before = Extra(cvode, "jacobian_evaluations");
-      long allocations = 0;
+      std::size_t allocations = 0;
       {
-        test::MallocCounter counter;
+        rled::testing::ScopedAllocationCount counter;
         for (int k = 1; k <= 20; ++k) {
           RunTo(cvode, *context, k * 1e-3);
           if (k % 5 == 0) cvode.Reset();  // CVodeReInit
@@ -407,16 +414,173 @@ TEST(CvodeIntegratorTest, StepDoesNotAllocate) {
         allocations = counter.count();
       }
       const double jacobians = Extra(cvode, "jacobian_evaluations") - jacobians_before;
-      const std::string what = cvode.name() + (user_jacobian ? " with" : " without") + " a user Jacobian";
+      const char* names[] = {"rled's FD Jacobian", "CVODE's FD Jacobian", "a user Jacobian"};
+      const std::string what = cvode.name() + " with " + names[static_cast<int>(jacobian)];
       if (method == Method::kBdf) {
         EXPECT_GT(jacobians, 1) << what;
       }
-      if (method == Method::kBdf && !user_jacobian) {
-        EXPECT_LE(allocations, 3 * jacobians) << what;
+      if (method == Method::kBdf && jacobian == Jacobian::kCvode) {
+        EXPECT_LE(static_cast<double>(allocations), 3 * jacobians) << what;
+        EXPECT_GT(allocations, 0u) << what << ": SUNDIALS no longer allocates here; update the docs";
       } else {
-        EXPECT_EQ(allocations, 0) << what;
+        EXPECT_EQ(allocations, 0u) << what;
       }
     }
+  }
+}
+
+// rled's finite-difference Jacobian uses CVODE's increments, so the run is the
+// same as with CVODE's own: the same steps (±10 %) and the same answer.
+struct FdComparison {
+  IntegratorStatistics rled, cvode;
+  double rled_jacobians = 0, cvode_jacobians = 0;
+  Eigen::VectorXd x_rled, x_cvode;
+};
+
+FdComparison CompareFiniteDifferenceJacobians(const System& system, CvodeOptions options, double t_final) {
+  FdComparison result;
+  for (const FdJacobian which : {FdJacobian::kRled, FdJacobian::kCvode}) {
+    options.finite_difference_jacobian = which;
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator cvode(options);
+    cvode.Initialize(system, context.get());
+    RunTo(cvode, *context, t_final);
+    EXPECT_EQ(cvode.get_statistics().derivative_evaluations,
+              Extra(cvode, "integrator_rhs_evaluations") + Extra(cvode, "fd_jacobian_rhs_evaluations"));
+    EXPECT_EQ(Extra(cvode, "fd_jacobian_rhs_evaluations"),
+              system.num_continuous_states() * Extra(cvode, "jacobian_evaluations"));
+    (which == FdJacobian::kRled ? result.rled : result.cvode) = cvode.get_statistics();
+    (which == FdJacobian::kRled ? result.rled_jacobians : result.cvode_jacobians) =
+        Extra(cvode, "jacobian_evaluations");
+    (which == FdJacobian::kRled ? result.x_rled : result.x_cvode) = context->get_continuous_state();
+  }
+  const auto near = [](double a, double b) { return std::abs(a - b) <= 0.1 * b; };
+  EXPECT_TRUE(near(result.rled.steps, result.cvode.steps)) << result.rled.steps << " vs " << result.cvode.steps;
+  EXPECT_TRUE(near(result.rled.derivative_evaluations, result.cvode.derivative_evaluations))
+      << result.rled.derivative_evaluations << " vs " << result.cvode.derivative_evaluations;
+  EXPECT_TRUE(near(result.rled_jacobians, result.cvode_jacobians))
+      << result.rled_jacobians << " vs " << result.cvode_jacobians;
+  return result;
+}
+
+void RecordComparison(const FdComparison& c) {
+  ::testing::Test::RecordProperty(
+      "rled_fd", "steps " + std::to_string(c.rled.steps) + ", rejected " + std::to_string(c.rled.rejected_steps) +
+                     ", f evaluations " + std::to_string(c.rled.derivative_evaluations) + ", Jacobians " +
+                     std::to_string(static_cast<long>(c.rled_jacobians)));
+  ::testing::Test::RecordProperty(
+      "cvode_fd", "steps " + std::to_string(c.cvode.steps) + ", rejected " + std::to_string(c.cvode.rejected_steps) +
+                      ", f evaluations " + std::to_string(c.cvode.derivative_evaluations) + ", Jacobians " +
+                      std::to_string(static_cast<long>(c.cvode_jacobians)));
+}
+
+TEST(CvodeIntegratorTest, RledFiniteDifferenceJacobianMatchesCvodesOnRobertson) {
+  test::Robertson system;
+  for (const double rtol : {1e-4, 1e-6, 1e-8}) {
+    SCOPED_TRACE("rtol " + std::to_string(rtol));
+    const auto c = CompareFiniteDifferenceJacobians(
+        system, {.relative_tolerance = rtol, .absolute_tolerance = rtol * 1e-4}, 40.0);
+    if (rtol == 1e-6) RecordComparison(c);
+    for (int i = 0; i < 3; ++i) {
+      // Both are within the tolerance of the reference, and so of each other.
+      EXPECT_NEAR(c.x_rled[i], c.x_cvode[i], 20 * rtol * kRobertsonAt40[i]) << "component " << i;
+    }
+    ExpectRobertsonAt40(c.x_rled, std::max(1e-3, 20 * rtol));
+  }
+}
+
+TEST(CvodeIntegratorTest, RledFiniteDifferenceJacobianMatchesCvodesOnVanDerPol) {
+  test::VanDerPol system(1000.0);
+  const auto c = CompareFiniteDifferenceJacobians(system, {.relative_tolerance = 1e-6, .absolute_tolerance = 1e-6},
+                                                  3000.0);
+  RecordComparison(c);
+  // x(3000) for μ = 1000 is about −1.5 (Hairer & Wanner II, §IV.10); the two runs
+  // agree far more closely than that.
+  EXPECT_NEAR(c.x_rled[0], c.x_cvode[0], 1e-3 * std::abs(c.x_cvode[0]));
+  EXPECT_LT(c.x_rled[0], -1.0);
+  EXPECT_GT(c.x_rled[0], -2.0);
+}
+
+// A NaN derivative at a trial point (the predictor of an overly long first step)
+// is a recoverable failure: CVODE retries shorter and gets the right answer.
+TEST(CvodeIntegratorTest, NonFiniteTrialDerivativeIsRecoverable) {
+  for (const Method method : {Method::kBdf, Method::kAdams}) {
+    SCOPED_TRACE(method == Method::kBdf ? "bdf" : "adams");
+    test::DecayUndefinedBeyond system(2.0);  // x' = −x, NaN where |x| > 2
+    auto context = system.CreateDefaultContext();
+    // Every (re)start tries a first step of 5 s, whose predictor is x ≈ 1 − 5 = −4.
+    CvodeIntegrator cvode({.method = method, .relative_tolerance = 1e-8, .absolute_tolerance = 1e-12,
+                           .initial_step = 5.0});
+    cvode.Initialize(system, context.get());
+    RunTo(cvode, *context, 0.1);  // clipped to 0.1; CVODE's first call sets up its solvers (allocates)
+    ASSERT_EQ(system.nan_evaluations(), 0);
+    cvode.Reset();
+    std::size_t allocations = 0;
+    {
+      rled::testing::ScopedAllocationCount counter;
+      RunTo(cvode, *context, 6.0);
+      allocations = counter.count();
+    }
+    EXPECT_EQ(context->get_time(), 6.0);
+    EXPECT_NEAR(context->get_continuous_state()[0], std::exp(-6.0), 1e-5 * std::exp(-6.0));
+    EXPECT_GT(system.nan_evaluations(), 0);
+    EXPECT_EQ(Extra(cvode, "non_finite_evaluations"), static_cast<double>(system.nan_evaluations()));
+    EXPECT_GT(cvode.get_statistics().rejected_steps, 0);
+    EXPECT_EQ(allocations, 0u);
+  }
+}
+
+// f is NaN for every t > 0.5: CVODE shrinks the step toward 0.5 until it falls
+// below the resolution of t (CVODE would go on, not advancing, to max_num_steps),
+// and the error names the state and system that went non-finite.
+TEST(CvodeIntegratorTest, NonFiniteDerivativeThatNoStepAvoidsFailsNamingTheState) {
+  test::FunctionSystem system(Eigen::Vector2d(1.0, 0.0),
+                              [](double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                 Eigen::Ref<Eigen::VectorXd> xdot) {
+                                xdot[0] = -x[0];
+                                xdot[1] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+                              });
+  for (const Method method : {Method::kBdf, Method::kAdams}) {
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator cvode({.method = method});
+    cvode.Initialize(system, context.get());
+    try {
+      RunTo(cvode, *context, 2.0);
+      FAIL() << "expected a SimulationError";
+    } catch (const SimulationError& e) {
+      const std::string self = cvode.name();
+      EXPECT_THAT(e.what(), ContainsRegex("^integrator '" + self + "': at t = 0\\.(5|49999.*) s the step has fallen to "
+                                          ".* s, below the resolution of t, and the time no longer advances \\(10 "
+                                          "steps\\)"));
+      EXPECT_THAT(e.what(), ContainsRegex("; last non-finite derivative: the time derivative of state 'x1' \\(index 1 "
+                                          "of 'function'\\) is NaN at t = 0\\.5.* s \\(integrator '" +
+                                          self + "'\\)$"));
+      EXPECT_EQ(e.system_path(), "function");
+      EXPECT_LE(e.time(), 0.5);
+    }
+    EXPECT_LE(context->get_time(), 0.5);
+    EXPECT_GT(context->get_time(), 0.4);
+    EXPECT_TRUE(context->get_continuous_state().allFinite());
+    EXPECT_GT(Extra(cvode, "non_finite_evaluations"), 0);
+  }
+}
+
+// A derivative that is NaN at the accepted point itself: CVODE fails at once
+// (CV_FIRST_RHSFUNC_ERR), and its error names the state as well.
+TEST(CvodeIntegratorTest, NonFiniteDerivativeAtTheStartIsACvodeFailureNamingTheState) {
+  test::DecayUndefinedBeyond system(0.5);  // x(0) = 1: NaN from the start
+  for (const Method method : {Method::kBdf, Method::kAdams}) {
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator cvode({.method = method});
+    cvode.Initialize(system, context.get());
+    const std::string self = cvode.name();
+    EXPECT_THAT([&] { cvode.Step(1.0); },
+                ::testing::ThrowsMessage<SimulationError>(ContainsRegex(
+                    "^integrator '" + self + "': CVODE failed at t = 0 s with CV_FIRST_RHSFUNC_ERR \\(flag -[0-9]+\\): "
+                    ".*; last non-finite derivative: the time derivative of state 'x' \\(index 0 of "
+                    "'undefined_beyond'\\) is NaN at t = 0 s \\(integrator '" + self + "'\\)$")));
+    EXPECT_EQ(context->get_time(), 0.0);
+    EXPECT_EQ(context->get_continuous_state()[0], 1.0);
   }
 }
 

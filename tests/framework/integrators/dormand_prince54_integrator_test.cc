@@ -181,6 +181,72 @@ TEST(DormandPrince54IntegratorTest, FailsWithMinStepErrorOnFiniteTimeBlowUp) {
   }
 }
 
+TEST(DormandPrince54IntegratorTest, NonFiniteTrialStageRejectsTheStepAndRecovers) {
+  // The first step, forced to 5 s, has its fourth stage near x = −15.
+  test::DecayUndefinedBeyond system(2.0);
+  auto context = system.CreateDefaultContext();
+  DormandPrince54Integrator dopri({.relative_tolerance = 1e-8, .absolute_tolerance = 1e-10, .initial_step = 5.0});
+  dopri.Initialize(system, context.get());
+  rled::testing::ScopedAllocationCount allocations;
+  RunTo(dopri, *context, 3.0);
+  EXPECT_EQ(allocations.count(), 0u) << "the recovery path allocates nothing";
+  EXPECT_EQ(context->get_time(), 3.0);
+  EXPECT_NEAR(context->get_continuous_state()[0], std::exp(-3.0), 1e-7 * std::exp(-3.0));
+  EXPECT_GT(system.nan_evaluations(), 0);
+  EXPECT_EQ(Extra(dopri, "non_finite_rejections"), static_cast<double>(system.nan_evaluations()));
+  EXPECT_GE(dopri.get_statistics().rejected_steps, system.nan_evaluations());
+  // Every evaluation was counted, the NaN ones too: 1 at the start, 6 per accepted
+  // step, and per rejected one as many as it got through.
+  EXPECT_GT(dopri.get_statistics().derivative_evaluations, 1 + 6 * dopri.get_statistics().steps);
+}
+
+// f is NaN for every t > 0.5: no step can get past it, so the step shrinks to the
+// minimum, and the error names the state, its system and the time.
+TEST(DormandPrince54IntegratorTest, NonFiniteDerivativeThatNoStepAvoidsFailsNamingTheState) {
+  test::FunctionSystem system(Eigen::Vector2d(1.0, 0.0),
+                              [](double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                 Eigen::Ref<Eigen::VectorXd> xdot) {
+                                xdot[0] = -x[0];
+                                xdot[1] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+                              });
+  auto context = system.CreateDefaultContext();
+  DormandPrince54Integrator dopri;
+  dopri.Initialize(system, context.get());
+  try {
+    RunTo(dopri, *context, 2.0);
+    FAIL() << "expected a SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_THAT(e.what(), ContainsRegex("^the time derivative of state 'x1' \\(index 1 of 'function'\\) is NaN at "
+                                        "t = 0\\.500000000000[0-9]* s \\(integrator 'dopri54'\\), at a trial stage of a step from "
+                                        "t = 0\\.(5|49999).* s; the step could not be reduced further \\(h = .* s, "
+                                        "minimum step 1e-14 s\\)$"));
+    EXPECT_GT(e.time(), 0.5);
+    EXPECT_LT(e.time(), 0.5 + 1e-12);
+    EXPECT_EQ(e.system_path(), "function");
+  }
+  // Left at the last accepted point, just before 0.5, with finite values.
+  EXPECT_LE(context->get_time(), 0.5);
+  EXPECT_GT(context->get_time(), 0.5 - 1e-12);
+  EXPECT_TRUE(context->get_continuous_state().allFinite());
+  EXPECT_NEAR(context->get_continuous_state()[1], 0.5, 1e-9);
+  EXPECT_GT(Extra(dopri, "non_finite_rejections"), 10);
+}
+
+// A NaN at the accepted point itself cannot be stepped around: it throws at once.
+TEST(DormandPrince54IntegratorTest, NonFiniteDerivativeAtTheAcceptedPointThrowsAtOnce) {
+  test::FunctionSystem system(Eigen::VectorXd::Constant(1, 3.0),
+                              [](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
+                                xdot[0] = std::abs(x[0]) > 2.0 ? std::numeric_limits<double>::quiet_NaN() : -x[0];
+                              });
+  auto context = system.CreateDefaultContext();
+  DormandPrince54Integrator dopri;
+  dopri.Initialize(system, context.get());
+  EXPECT_THAT([&] { dopri.Step(1.0); },
+              ::testing::ThrowsMessage<SimulationError>(::testing::StrEq(
+                  "the time derivative of state 'x0' (index 0 of 'function') is NaN at t = 0 s (integrator 'dopri54')")));
+  EXPECT_EQ(dopri.get_statistics().derivative_evaluations, 1);
+}
+
 TEST(DormandPrince54IntegratorTest, RunsUnderTheSimulator) {
   test::HarmonicOscillator system(1.0);
   Simulator simulator(system);

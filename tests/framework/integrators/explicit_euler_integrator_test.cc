@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "rled/framework/simulator.h"
@@ -92,6 +93,12 @@ TEST(ExplicitEulerIntegratorTest, RejectsBadStepSize) {
   EXPECT_THROW(ExplicitEulerIntegrator(0.0), std::invalid_argument);
   EXPECT_THROW(ExplicitEulerIntegrator(-1.0), std::invalid_argument);
   EXPECT_THROW(ExplicitEulerIntegrator(std::nan("")), std::invalid_argument);
+  // The step prints in full, not as std::to_string's "-0.000000".
+  EXPECT_THAT([] { ExplicitEulerIntegrator(-1e-9); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
+                  "integrator 'euler': step_size = -1e-09 s; it must be positive and finite")));
+  EXPECT_THAT([] { ExplicitEulerIntegrator(-0.1 - 0.2); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("step_size = -0.30000000000000004 s")));
 }
 
 TEST(ExplicitEulerIntegratorTest, StepDoesNotAllocate) {

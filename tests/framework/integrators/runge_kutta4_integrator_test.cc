@@ -4,8 +4,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rled/framework/error.h"
 #include "rled/framework/simulator.h"
 #include "rled/tests/support/allocation_counter.h"
 #include "test_systems.h"
@@ -83,6 +85,20 @@ TEST(RungeKutta4IntegratorTest, RunsUnderTheSimulator) {
 TEST(RungeKutta4IntegratorTest, RejectsBadStepSize) {
   EXPECT_THROW(RungeKutta4Integrator(0.0), std::invalid_argument);
   EXPECT_THROW(RungeKutta4Integrator(std::numeric_limits<double>::infinity()), std::invalid_argument);
+}
+
+// A fixed-step method cannot shorten its step: a non-finite stage, even one only a
+// too-long step reaches, stops the run at once (unlike dopri54 and CVODE).
+TEST(RungeKutta4IntegratorTest, NonFiniteStageThrowsAtOnce) {
+  test::DecayUndefinedBeyond system(2.0);  // x' = −x, NaN where |x| > 2
+  auto context = system.CreateDefaultContext();
+  RungeKutta4Integrator rk4(5.0);          // stage 2 at x = −1.5, stage 3 at x = 1 + 2.5·1.5 = 4.75
+  rk4.Initialize(system, context.get());
+  EXPECT_THAT([&] { rk4.Step(5.0); },
+              ::testing::ThrowsMessage<SimulationError>(::testing::StrEq(
+                  "the time derivative of state 'x' (index 0 of 'undefined_beyond') is NaN at t = 2.5 s "
+                  "(integrator 'rk4')")));
+  EXPECT_EQ(system.nan_evaluations(), 1);
 }
 
 TEST(RungeKutta4IntegratorTest, StepDoesNotAllocate) {

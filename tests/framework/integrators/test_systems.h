@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -106,6 +107,30 @@ class VanDerPol final : public LeafSystem {
     xdot[1] = mu_ * (1.0 - s[0] * s[0]) * s[1] - s[0];
   }
   double mu_;
+};
+
+/// x' = −x, x(0) = 1, whose solution e^(−t) stays in (0, 1], but f is NaN where
+/// |x| > bound: a region that only an overly long trial step reaches.
+class DecayUndefinedBeyond final : public LeafSystem {
+ public:
+  explicit DecayUndefinedBeyond(double bound) : LeafSystem("undefined_beyond"), bound_(bound) {
+    DeclareContinuousState(Eigen::VectorXd::Ones(1), {"x"});
+  }
+  /// How many evaluations returned NaN.
+  long nan_evaluations() const { return nan_evaluations_; }
+
+ private:
+  void DoCalcTimeDerivatives(const Context& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
+    const double x = c.get_continuous_state()[0];
+    if (std::abs(x) > bound_) {
+      ++nan_evaluations_;
+      xdot[0] = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      xdot[0] = -x;
+    }
+  }
+  double bound_;
+  mutable long nan_evaluations_ = 0;  // a test probe; one context per system here
 };
 
 /// Calls `rhs` for its derivatives (e.g. to throw, or to count calls).

@@ -1,6 +1,7 @@
 // No heap allocation in a simulation step after initialization (issue 2): the
-// simulator, every integrator, the diagram and the primitives, counted through a
-// replaced global operator new.
+// simulator, every integrator (CVODE's C code included), the diagram and the
+// primitives. tests/support/allocation_counter.cc counts operator new and, with
+// glibc outside sanitizers, malloc/calloc/realloc (CVODE's and Eigen's).
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,8 @@ TEST_P(AllocationTest, NoAllocationPerStepAfterInitialization) {
   const long steps = simulator.get_statistics().steps - steps_before;
   ASSERT_GT(steps, 10);
   EXPECT_EQ(count, 0u) << GetParam() << ": " << count << " allocations in " << steps << " steps";
+  // Under ASan only operator new was counted: say so rather than pass silently.
+  if (!testing::CountsMalloc()) GTEST_SKIP() << "checked operator new only; " << testing::kMallocCountUnavailable;
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIntegrator, AllocationTest,

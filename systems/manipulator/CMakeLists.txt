@@ -1,0 +1,12 @@
+# The arm's mathematics (issue 3): plain classes and free functions, no framework dependency.
+rled_add_library(manipulator
+  SOURCES
+    chain.cc
+    denavit_hartenberg.cc
+    ik_path_tracker.cc
+    inverse_kinematics.cc
+    link_inertia.cc
+    operational_space.cc
+    paper_arm.cc
+  PUBLIC_LIBS Eigen3::Eigen
+  PRIVATE_LIBS PkgConfig::IPOPT)

@@ -1,0 +1,69 @@
+#pragma once
+/// R · Rot(axis, q) for a joint rotation, with fast paths for the coordinate axes (the
+/// DH case is always z): a rotation about z only mixes R's first two columns.
+
+#include "rled/systems/manipulator/chain.h"
+#include "rled/systems/manipulator/types.h"
+#include "rled/systems/manipulator/workspace.h"
+
+namespace rled::manipulator::internal {
+
+template <class S>
+[[gnu::always_inline]] inline void RightMultiplyByJointRotation(const Matrix3<S>& R, AxisKind kind, const Vector3<S>& axis, const S& c,
+                                  const S& s, Matrix3<S>& out) {
+  switch (kind) {
+    case AxisKind::kZ:
+      out.col(0) = c * R.col(0) + s * R.col(1);
+      out.col(1) = c * R.col(1) - s * R.col(0);
+      out.col(2) = R.col(2);
+      return;
+    case AxisKind::kX:
+      out.col(0) = R.col(0);
+      out.col(1) = c * R.col(1) + s * R.col(2);
+      out.col(2) = c * R.col(2) - s * R.col(1);
+      return;
+    case AxisKind::kY:
+      out.col(0) = c * R.col(0) - s * R.col(2);
+      out.col(1) = R.col(1);
+      out.col(2) = s * R.col(0) + c * R.col(2);
+      return;
+    case AxisKind::kGeneral: {
+      // Rodrigues: Rot = c I + s [a]× + (1 − c) a aᵀ.
+      Matrix3<S> rotation;
+      const S one_minus_c = S(1) - c;
+      rotation(0, 0) = c + one_minus_c * axis.x() * axis.x();
+      rotation(1, 1) = c + one_minus_c * axis.y() * axis.y();
+      rotation(2, 2) = c + one_minus_c * axis.z() * axis.z();
+      rotation(0, 1) = one_minus_c * axis.x() * axis.y() - s * axis.z();
+      rotation(1, 0) = one_minus_c * axis.x() * axis.y() + s * axis.z();
+      rotation(0, 2) = one_minus_c * axis.x() * axis.z() + s * axis.y();
+      rotation(2, 0) = one_minus_c * axis.x() * axis.z() - s * axis.y();
+      rotation(1, 2) = one_minus_c * axis.y() * axis.z() - s * axis.x();
+      rotation(2, 1) = one_minus_c * axis.y() * axis.z() + s * axis.x();
+      out.noalias() = R * rotation;
+      return;
+    }
+  }
+}
+
+/// out = R · F for a fixed rotation F (out must not alias R).
+template <class S>
+void RightMultiplyByFixedRotation(const Matrix3<S>& R, const FixedRotationOf<S>& F, Matrix3<S>& out) {
+  switch (F.kind) {
+    case FixedRotationKind::kIdentity: out = R; return;
+    case FixedRotationKind::kAboutX: RightMultiplyByJointRotation(R, AxisKind::kX, Vector3<S>(F.R.col(0)), F.cos, F.sin, out); return;
+    case FixedRotationKind::kAboutY: RightMultiplyByJointRotation(R, AxisKind::kY, Vector3<S>(F.R.col(0)), F.cos, F.sin, out); return;
+    case FixedRotationKind::kAboutZ: RightMultiplyByJointRotation(R, AxisKind::kZ, Vector3<S>(F.R.col(0)), F.cos, F.sin, out); return;
+    case FixedRotationKind::kGeneral: out.noalias() = R * F.R; return;
+  }
+}
+
+/// out = parent ∘ (F, p): the placement of a frame fixed in `parent`'s frame.
+template <class S>
+void ComposeFixed(const Placement<S>& parent, const FixedRotationOf<S>& F, const Vector3<S>& p, Placement<S>& out) {
+  RightMultiplyByFixedRotation(parent.R, F, out.R);
+  out.p.noalias() = parent.R * p;
+  out.p += parent.p;
+}
+
+}  // namespace rled::manipulator::internal

@@ -1,0 +1,123 @@
+#pragma once
+/// The mutable workspace of the manipulator algorithms (Pinocchio's `Data`): every buffer
+/// an algorithm writes, allocated once by the constructor so that the algorithms never
+/// allocate. One workspace per thread; the Chain it was made from is shared and immutable.
+
+#include <array>
+
+#include "rled/systems/manipulator/chain.h"
+#include "rled/systems/manipulator/types.h"
+
+namespace rled::manipulator {
+
+/// The constants of one joint (Chain::constants) cast to the scalar type S once.
+/// A FixedRotation cast to S, with its full matrix for the general case.
+template <class S>
+struct FixedRotationOf {
+  FixedRotationKind kind = FixedRotationKind::kIdentity;
+  S cos = S(1);
+  S sin = S(0);
+  Matrix3<S> R = Matrix3<S>::Identity();
+};
+
+template <class S>
+struct JointConstantsOf {
+  Placement<S> placement;
+  bool placement_is_identity = false;
+  Vector3<S> axis = Vector3<S>::Zero();
+  AxisKind axis_kind = AxisKind::kGeneral;
+  FixedRotationOf<S> placement_rotation;
+  Placement<S> link_in_joint;
+  bool link_is_identity = false;
+  FixedRotationOf<S> link_rotation;
+  Placement<S> from_previous_joint;
+  S mass = S(0);
+  Vector3<S> com_in_joint = Vector3<S>::Zero();
+  Matrix3<S> inertia_about_com_in_joint = Matrix3<S>::Zero();
+  S rotor_inertia = S(0);
+  S viscous_friction = S(0);
+};
+
+/// Which members an algorithm fills is said in each algorithm's comment. Frames are
+/// placements in the base frame; joint i is 0-based here.
+template <class S>
+struct Workspace {
+  using Scalar = S;
+
+  explicit Workspace(const Chain& chain_in) : chain(&chain_in), n(chain_in.num_joints()) {
+    for (int i = 0; i < n; ++i) {
+      const JointConstants& c = chain_in.constants(i);
+      JointConstantsOf<S>& j = joint[static_cast<size_t>(i)];
+      j.placement = c.placement.cast<S>();
+      j.placement_is_identity = c.placement_is_identity;
+      j.axis = c.axis.cast<S>();
+      j.axis_kind = c.axis_kind;
+      j.link_in_joint = c.link_in_joint.cast<S>();
+      j.link_is_identity = c.link_is_identity;
+      j.placement_rotation = {c.placement_rotation.kind, S(c.placement_rotation.cos), S(c.placement_rotation.sin),
+                              j.placement.R};
+      j.link_rotation = {c.link_rotation.kind, S(c.link_rotation.cos), S(c.link_rotation.sin), j.link_in_joint.R};
+      j.from_previous_joint = c.from_previous_joint.cast<S>();
+      j.mass = S(c.mass);
+      j.com_in_joint = c.com_in_joint.cast<S>();
+      j.inertia_about_com_in_joint = c.inertia_about_com_in_joint.cast<S>();
+      j.rotor_inertia = S(c.rotor_inertia);
+      j.viscous_friction = S(c.viscous_friction);
+    }
+    tool_in_last_joint = chain_in.tool_in_last_joint().cast<S>();
+    gravity = chain_in.gravity().cast<S>();
+    q = v = a = tau = gravity_torques = joint_acceleration = JointVector<S>::Zero(n);
+    mass_matrix = coriolis_matrix = cholesky_factor = JointMatrix<S>::Zero(n, n);
+    jacobian = jacobian_dot = jacobian_ddot = Jacobian<S>::Zero(6, n);
+    for (auto* array : {&omega, &omega_dot, &origin_velocity, &origin_acceleration, &axis, &axis_dot,
+                        &axis_ddot, &local_omega, &local_omega_dot, &local_acceleration, &force, &moment,
+                        &composite_first_moment}) {
+      array->fill(Vector3<S>::Zero());
+    }
+    composite_mass.fill(S(0));
+    composite_inertia.fill(Matrix3<S>::Zero());
+  }
+
+  /// The chain this workspace was made for; the algorithms check that they get it.
+  const Chain* chain;
+  int n;
+  std::array<JointConstantsOf<S>, kMaxJoints> joint;
+  Placement<S> tool_in_last_joint;
+  Vector3<S> gravity;
+
+  /// The last inputs, copied by the algorithms after their checks.
+  JointVector<S> q, v, a;
+
+  // ForwardKinematics (and everything that calls it):
+  std::array<Placement<S>, kMaxJoints> joint_frames;  ///< joint frame i (rotated by q_i)
+  std::array<Placement<S>, kMaxJoints> link_frames;   ///< link frame i (DH frame i)
+  Placement<S> tool_frame;                            ///< the tool frame
+  std::array<Vector3<S>, kMaxJoints> axis;            ///< z_i: joint i's axis in the base frame
+
+  // ComputeJacobian and its derivatives (base frame, reference point = tool point):
+  Jacobian<S> jacobian, jacobian_dot, jacobian_ddot;
+  std::array<Vector3<S>, kMaxJoints> omega;                ///< ω of link i
+  std::array<Vector3<S>, kMaxJoints> omega_dot;            ///< ω̇ of link i
+  std::array<Vector3<S>, kMaxJoints> origin_velocity;      ///< ȯ_i, joint frame i's origin
+  std::array<Vector3<S>, kMaxJoints> origin_acceleration;  ///< ö_i
+  std::array<Vector3<S>, kMaxJoints> axis_dot;             ///< ż_i
+  std::array<Vector3<S>, kMaxJoints> axis_ddot;            ///< z̈_i
+  Vector3<S> tool_velocity = Vector3<S>::Zero();           ///< ṗ_E
+  Vector3<S> tool_acceleration = Vector3<S>::Zero();       ///< p̈_E
+
+  // Dynamics, in joint frames (Rnea, Crba, ForwardDynamics):
+  std::array<Placement<S>, kMaxJoints> relative;  ///< joint frame i in joint frame i−1, at q
+  std::array<Vector3<S>, kMaxJoints> local_omega, local_omega_dot, local_acceleration;
+  std::array<Vector3<S>, kMaxJoints> force, moment;  ///< f_i, n_i exerted on link i by link i−1
+  std::array<S, kMaxJoints> composite_mass;
+  std::array<Vector3<S>, kMaxJoints> composite_first_moment;  ///< m c about the joint frame origin
+  std::array<Matrix3<S>, kMaxJoints> composite_inertia;       ///< about the joint frame origin
+  JointVector<S> tau;                 ///< Rnea
+  JointVector<S> gravity_torques;     ///< GravityTorques
+  JointVector<S> joint_acceleration;  ///< ForwardDynamics
+  JointMatrix<S> mass_matrix;         ///< Crba
+  JointMatrix<S> coriolis_matrix;     ///< CoriolisMatrix
+  JointMatrix<S> cholesky_factor;     ///< ForwardDynamics: L with M = L Lᵀ
+};
+
+}  // namespace rled::manipulator

@@ -1,0 +1,321 @@
+// rled against Orocos KDL 1.5.1 on the paper's arm, side by side: FK, Jacobian, J̇, M,
+// RNEA, forward dynamics, and the analytic IK (all 8 solutions) against KDL's LMA
+// numeric IK. Targets (issue 3): every rled call at least 3× faster than KDL's, the
+// analytic IK under 1 µs. A summary of the ratios is printed after the runs.
+//
+//   build/<preset>/tests/benchmarks/manipulator_benchmark [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/segment.hpp>
+
+#include "rled/systems/manipulator/crba.h"
+#include "rled/systems/manipulator/forward_dynamics.h"
+#include "rled/systems/manipulator/inverse_kinematics.h"
+#include "rled/systems/manipulator/jacobian_derivatives.h"
+#include "rled/systems/manipulator/paper_arm.h"
+#include "rled/systems/manipulator/rnea.h"
+
+namespace {
+
+using namespace rled::manipulator;
+
+constexpr int kStates = 64;
+
+// The paper's arm in KDL: standard DH segments (Frame::DH(a, α, d, θ)), inertias in the
+// segment tip frame (= DH frame i) about the COM, rotor inertia as the joint inertia.
+KDL::Chain MakeKdlPaperArm() {
+  KDL::Chain chain;
+  const auto links = paper_arm::LinkInertias();
+  for (size_t i = 0; i < 6; ++i) {
+    const LinkInertia& l = links[i];
+    const Eigen::Matrix3d& I = l.inertia_about_com;
+    chain.addSegment(KDL::Segment(
+        KDL::Joint(KDL::Joint::RotZ, 1.0, 0.0, paper_arm::kRotorInertia[i]),
+        KDL::Frame::DH(paper_arm::kA[i], paper_arm::kAlpha[i], paper_arm::kD[i], 0.0),
+        KDL::RigidBodyInertia(l.mass, KDL::Vector(l.center_of_mass.x(), l.center_of_mass.y(), l.center_of_mass.z()),
+                              KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)))));
+  }
+  return chain;
+}
+
+struct States {
+  std::vector<JointVectord> q, v, a;
+  std::vector<KDL::JntArray> kdl_q, kdl_v, kdl_a;
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<KDL::Frame> kdl_poses;
+  std::vector<KDL::JntArray> kdl_ik_start;  // q perturbed by 0.1 rad: a warm start
+  States() {
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0), perturbation(-0.1, 0.1);
+    const Chain chain = paper_arm::MakeChain();
+    Workspace<double> ws(chain);
+    for (int k = 0; k < kStates; ++k) {
+      JointVectord qk(6), vk(6), ak(6);
+      for (int i = 0; i < 6; ++i) {
+        qk[i] = angle(rng);
+        vk[i] = rate(rng);
+        ak[i] = 2.0 * rate(rng);
+      }
+      if (std::abs(std::sin(qk[4])) < 0.2) qk[4] = 1.0;  // keep IK targets away from the wrist singularity
+      q.push_back(qk);
+      v.push_back(vk);
+      a.push_back(ak);
+      KDL::JntArray kq(6), kv(6), ka(6), start(6);
+      for (unsigned i = 0; i < 6; ++i) {
+        kq(i) = qk[i];
+        kv(i) = vk[i];
+        ka(i) = ak[i];
+        start(i) = qk[i] + perturbation(rng);
+      }
+      kdl_q.push_back(kq);
+      kdl_v.push_back(kv);
+      kdl_a.push_back(ka);
+      kdl_ik_start.push_back(start);
+      const Eigen::Isometry3d pose = ToolPose(chain, ws, qk);
+      poses.push_back(pose);
+      const Eigen::Matrix3d R = pose.linear();
+      kdl_poses.emplace_back(
+          KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+          KDL::Vector(pose.translation().x(), pose.translation().y(), pose.translation().z()));
+    }
+  }
+};
+
+const States& TheStates() {
+  static const States states;  // read-only after construction
+  return states;
+}
+
+// ---- rled ----
+void BM_Rled_ForwardKinematics(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    ForwardKinematics(chain, ws, s.q[static_cast<size_t>(k++ & (kStates - 1))]);
+    benchmark::DoNotOptimize(ws.tool_frame);
+  }
+}
+void BM_Rled_Jacobian(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeJacobian(chain, ws, s.q[static_cast<size_t>(k++ & (kStates - 1))]));
+}
+void BM_Rled_JacobianDot(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    benchmark::DoNotOptimize(ComputeJacobianTimeDerivative(chain, ws, s.q[i], s.v[i]));
+  }
+}
+void BM_Rled_MassMatrix(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(Crba(chain, ws, s.q[static_cast<size_t>(k++ & (kStates - 1))]));
+}
+void BM_Rled_Rnea(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    benchmark::DoNotOptimize(Rnea(chain, ws, s.q[i], s.v[i], s.a[i]));
+  }
+}
+void BM_Rled_ForwardDynamics(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    benchmark::DoNotOptimize(ForwardDynamics(chain, ws, s.q[i], s.v[i], s.a[i]));
+  }
+}
+void BM_Rled_InverseKinematics(benchmark::State& state) {
+  const GeometricInverseKinematics ik = paper_arm::MakeInverseKinematics();
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    IkResult result = ik.Solve(s.poses[static_cast<size_t>(k++ & (kStates - 1))]);
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetLabel("analytic, all 8 solutions");
+}
+
+// ---- KDL ----
+void BM_Kdl_ForwardKinematics(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainFkSolverPos_recursive solver(chain);
+  const States& s = TheStates();
+  KDL::Frame frame;
+  int k = 0;
+  for (auto _ : state) {
+    solver.JntToCart(s.kdl_q[static_cast<size_t>(k++ & (kStates - 1))], frame);
+    benchmark::DoNotOptimize(frame);
+  }
+}
+void BM_Kdl_Jacobian(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainJntToJacSolver solver(chain);
+  KDL::Jacobian J(6);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    solver.JntToJac(s.kdl_q[static_cast<size_t>(k++ & (kStates - 1))], J);
+    benchmark::DoNotOptimize(J.data.data());
+  }
+}
+void BM_Kdl_JacobianDot(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainJntToJacDotSolver solver(chain);
+  KDL::Jacobian J_dot(6);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    solver.JntToJacDot(KDL::JntArrayVel(s.kdl_q[i], s.kdl_v[i]), J_dot);
+    benchmark::DoNotOptimize(J_dot.data.data());
+  }
+}
+void BM_Kdl_MassMatrix(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainDynParam solver(chain, KDL::Vector(0, 0, -9.81));
+  KDL::JntSpaceInertiaMatrix M(6);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    solver.JntToMass(s.kdl_q[static_cast<size_t>(k++ & (kStates - 1))], M);
+    benchmark::DoNotOptimize(M.data.data());
+  }
+}
+void BM_Kdl_Rnea(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
+  const KDL::Wrenches wrenches(6, KDL::Wrench::Zero());
+  KDL::JntArray tau(6);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    solver.CartToJnt(s.kdl_q[i], s.kdl_v[i], s.kdl_a[i], wrenches, tau);
+    benchmark::DoNotOptimize(tau.data.data());
+  }
+}
+void BM_Kdl_ForwardDynamics(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainFdSolver_RNE solver(chain, KDL::Vector(0, 0, -9.81));
+  const KDL::Wrenches wrenches(6, KDL::Wrench::Zero());
+  KDL::JntArray qdd(6);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    solver.CartToJnt(s.kdl_q[i], s.kdl_v[i], s.kdl_a[i], wrenches, qdd);
+    benchmark::DoNotOptimize(qdd.data.data());
+  }
+}
+void BM_Kdl_InverseKinematics(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainIkSolverPos_LMA solver(chain);
+  KDL::JntArray q(6);
+  const States& s = TheStates();
+  int k = 0, failures = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    if (solver.CartToJnt(s.kdl_ik_start[i], s.kdl_poses[i], q) < 0) ++failures;
+    benchmark::DoNotOptimize(q.data.data());
+  }
+  state.counters["failure_rate"] = static_cast<double>(failures) / static_cast<double>(std::max(k, 1));
+  state.SetLabel("LMA numeric, one solution, warm start 0.1 rad away");
+}
+
+BENCHMARK(BM_Rled_ForwardKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_ForwardKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_Jacobian)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_Jacobian)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_JacobianDot)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_JacobianDot)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_MassMatrix)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_MassMatrix)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_Rnea)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_Rnea)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_ForwardDynamics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_ForwardDynamics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_InverseKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_InverseKinematics)->Unit(benchmark::kNanosecond);
+
+// Collects each run's CPU time per iteration (ns; CPU rather than wall time, so that a
+// busy machine does not skew the ratios) so that main can print the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type == Run::RT_Iteration && !run.error_occurred) {
+        times_[run.benchmark_name()] = run.GetAdjustedCPUTime();
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  const std::map<std::string, double>& times() const { return times_; }
+
+ private:
+  std::map<std::string, double> times_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\nrled against KDL on the paper's arm (CPU time per call; speed-up = KDL / rled; target >= 3x)\n");
+  std::printf("%-20s %12s %12s %10s\n", "algorithm", "rled (ns)", "KDL (ns)", "speed-up");
+  bool all_met = true;
+  int pairs = 0;
+  for (const char* name : {"ForwardKinematics", "Jacobian", "JacobianDot", "MassMatrix", "Rnea", "ForwardDynamics",
+                           "InverseKinematics"}) {
+    const auto rled = reporter.times().find(std::string("BM_Rled_") + name);
+    const auto kdl = reporter.times().find(std::string("BM_Kdl_") + name);
+    if (rled == reporter.times().end() || kdl == reporter.times().end()) continue;
+    const double ratio = kdl->second / rled->second;
+    ++pairs;
+    all_met = all_met && ratio >= 3.0;
+    std::printf("%-20s %12.1f %12.1f %9.1fx%s\n", name, rled->second, kdl->second, ratio, ratio >= 3.0 ? "" : "  < 3x");
+  }
+  const auto ik = reporter.times().find("BM_Rled_InverseKinematics");
+  if (ik != reporter.times().end()) {
+    std::printf("analytic IK, all 8 solutions: %.1f ns (target < 1000 ns)%s\n", ik->second,
+                ik->second < 1000.0 ? "" : "  MISSED");
+  }
+  if (pairs == 0) {
+    std::printf("no rled/KDL pair was measured (the summary uses single runs, not aggregates)\n");
+  } else {
+    std::printf("%s\n", all_met ? "all speed-up targets met" : "some speed-up targets missed");
+  }
+  benchmark::Shutdown();
+  return 0;
+}

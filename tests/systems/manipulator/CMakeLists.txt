@@ -1,0 +1,26 @@
+# Tests of systems/manipulator: one file per class or algorithm.
+find_package(orocos_kdl REQUIRED CONFIG)
+
+function(rled_add_manipulator_test name)
+  rled_add_test(${name} SOURCES ${name}.cc LIBS rled::manipulator ${ARGN})
+endfunction()
+
+rled_add_manipulator_test(chain_test)
+rled_add_manipulator_test(sin_cos_test)
+rled_add_manipulator_test(paper_arm_test)
+rled_add_manipulator_test(forward_kinematics_test)
+rled_add_manipulator_test(jacobian_test)
+rled_add_manipulator_test(jacobian_derivatives_test)
+rled_add_manipulator_test(operational_space_test)
+rled_add_manipulator_test(rnea_test)
+rled_add_manipulator_test(crba_test)
+rled_add_manipulator_test(coriolis_test)
+rled_add_manipulator_test(forward_dynamics_test)
+rled_add_manipulator_test(autodiff_test)
+rled_add_manipulator_test(inverse_kinematics_test)
+rled_add_manipulator_test(ik_path_tracker_test)
+rled_add_manipulator_test(manipulator_allocation_test)
+
+# Orocos KDL is a test-only dependency (BUILD-NOTES.md): no imported target.
+rled_add_manipulator_test(kdl_comparison_test ${orocos_kdl_LIBRARIES})
+target_include_directories(kdl_comparison_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})

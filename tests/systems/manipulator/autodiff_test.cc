@@ -1,0 +1,137 @@
+// The dynamics algorithms are templated on the scalar: with Eigen::AutoDiffScalar they give
+// d/dt (M q̈ + C q̇ + g) along a motion (what the full-model controller of the next issue
+// needs), checked here against central differences of the double algorithms.
+#include <random>
+
+#include <Eigen/Core>  // before the unsupported module, which assumes it
+#include <gtest/gtest.h>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "rled/systems/manipulator/coriolis.h"
+#include "rled/systems/manipulator/crba.h"
+#include "rled/systems/manipulator/forward_dynamics.h"
+#include "rled/systems/manipulator/gravity.h"
+#include "rled/systems/manipulator/jacobian_derivatives.h"
+#include "rled/systems/manipulator/paper_arm.h"
+#include "rled/systems/manipulator/rnea.h"
+#include "test_utilities.h"
+
+namespace rled::manipulator {
+namespace {
+
+using TimeDerivative = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;  // one direction: time
+using Gradient = Eigen::AutoDiffScalar<Eigen::VectorXd>;                    // dynamic directions
+
+template <class AD>
+JointVector<AD> Seed(const JointVectord& value, const JointVectord& derivative, int num_directions) {
+  JointVector<AD> x(value.size());
+  for (int i = 0; i < value.size(); ++i) {
+    x[i].value() = value[i];
+    x[i].derivatives() = AD::DerType::Zero(num_directions);
+    x[i].derivatives()(0) = derivative[i];
+  }
+  return x;
+}
+
+struct Motion {
+  JointVectord q, v, a, jerk;
+  // The state at time t along q(t) = q + v t + a t²/2 + jerk t³/6.
+  Motion At(double t) const {
+    return {q + v * t + a * (t * t / 2) + jerk * (t * t * t / 6), v + a * t + jerk * (t * t / 2), a + jerk * t, jerk};
+  }
+};
+
+class AutoDiffTest : public ::testing::Test {
+ protected:
+  Chain chain_ = paper_arm::MakeChain();
+  Workspace<double> ws_{chain_};
+  Workspace<TimeDerivative> ad_ws_{chain_};
+  std::mt19937 rng_{61};
+  Motion RandomMotion() {
+    return {testing::RandomJointVector(rng_, 6, 3.0), testing::RandomJointVector(rng_, 6, 2.0),
+            testing::RandomJointVector(rng_, 6, 5.0), testing::RandomJointVector(rng_, 6, 10.0)};
+  }
+};
+
+TEST_F(AutoDiffTest, RneaTimeDerivativeMatchesFiniteDifferences) {
+  const double h = 1e-5;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Motion m = RandomMotion();
+    const auto q = Seed<TimeDerivative>(m.q, m.v, 1);
+    const auto v = Seed<TimeDerivative>(m.v, m.a, 1);
+    const auto a = Seed<TimeDerivative>(m.a, m.jerk, 1);
+    const JointVector<TimeDerivative>& tau = Rnea(chain_, ad_ws_, q, v, a, Friction::kIncluded);
+    const Motion plus = m.At(h), minus = m.At(-h);
+    const JointVectord tau_plus = Rnea(chain_, ws_, plus.q, plus.v, plus.a, Friction::kIncluded);
+    const JointVectord tau_minus = Rnea(chain_, ws_, minus.q, minus.v, minus.a, Friction::kIncluded);
+    const JointVectord expected = (tau_plus - tau_minus) / (2 * h);
+    const JointVectord tau_value = Rnea(chain_, ws_, m.q, m.v, m.a, Friction::kIncluded);
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_NEAR(tau[i].value(), tau_value[i], 1e-12);
+      EXPECT_NEAR(tau[i].derivatives()(0), expected[i], 1e-5 * (1 + std::abs(expected[i]))) << "joint " << i;
+    }
+  }
+}
+
+TEST_F(AutoDiffTest, MassMatrixAndGravityDerivativesMatchFiniteDifferences) {
+  const double h = 1e-6;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Motion m = RandomMotion();
+    const auto q = Seed<TimeDerivative>(m.q, m.v, 1);
+    const JointMatrix<TimeDerivative> M = Crba(chain_, ad_ws_, q);
+    const JointVector<TimeDerivative> g = GravityTorques(chain_, ad_ws_, q);
+    // The algorithms return references into the workspace: copy before the next call.
+    const JointMatrixd M_plus = Crba(chain_, ws_, JointVectord(m.q + h * m.v));
+    const JointMatrixd M_minus = Crba(chain_, ws_, JointVectord(m.q - h * m.v));
+    const JointVectord g_plus = GravityTorques(chain_, ws_, JointVectord(m.q + h * m.v));
+    const JointVectord g_minus = GravityTorques(chain_, ws_, JointVectord(m.q - h * m.v));
+    const JointMatrixd M_dot = (M_plus - M_minus) / (2 * h);
+    const JointVectord g_dot = (g_plus - g_minus) / (2 * h);
+    for (int r = 0; r < 6; ++r) {
+      EXPECT_NEAR(g[r].derivatives()(0), g_dot[r], 1e-6);
+      for (int c = 0; c < 6; ++c) EXPECT_NEAR(M(r, c).derivatives()(0), M_dot(r, c), 1e-7);
+    }
+  }
+}
+
+// A dynamic number of directions (AutoDiffScalar<VectorXd>): ∂τ/∂q̈ = M.
+TEST_F(AutoDiffTest, GradientOfRneaWithRespectToAccelerationIsTheMassMatrix) {
+  Workspace<Gradient> ws(chain_);
+  const Motion m = RandomMotion();
+  JointVector<Gradient> q(6), v(6), a(6);
+  for (int i = 0; i < 6; ++i) {
+    q[i] = Gradient(m.q[i], Eigen::VectorXd::Zero(6));
+    v[i] = Gradient(m.v[i], Eigen::VectorXd::Zero(6));
+    a[i] = Gradient(m.a[i], 6, i);
+  }
+  const JointVector<Gradient> tau = Rnea(chain_, ws, q, v, a);
+  const JointMatrixd M = Crba(chain_, ws_, m.q);
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(tau[r].derivatives()(c), M(r, c), 1e-12);
+  }
+}
+
+// The other algorithms compile and agree in value with AutoDiff scalars too.
+TEST_F(AutoDiffTest, KinematicsCoriolisAndForwardDynamicsRunWithAutoDiff) {
+  const Motion m = RandomMotion();
+  const auto q = Seed<TimeDerivative>(m.q, m.v, 1);
+  const auto v = Seed<TimeDerivative>(m.v, m.a, 1);
+  const auto a = Seed<TimeDerivative>(m.a, m.jerk, 1);
+  const Jacobian<TimeDerivative> J_ddot = ComputeJacobianSecondTimeDerivative(chain_, ad_ws_, q, v, a);
+  const Jacobiand J_ddot_value = ComputeJacobianSecondTimeDerivative(chain_, ws_, m.q, m.v, m.a);
+  const JointMatrix<TimeDerivative> C = CoriolisMatrix(chain_, ad_ws_, q, v);
+  const JointMatrixd C_value = CoriolisMatrix(chain_, ws_, m.q, m.v);
+  const JointVector<TimeDerivative> tau = Seed<TimeDerivative>(JointVectord::Constant(6, 3.0), m.v, 1);
+  const JointVector<TimeDerivative> qdd = ForwardDynamics(chain_, ad_ws_, q, v, tau);
+  const JointVectord qdd_value = ForwardDynamics(chain_, ws_, m.q, m.v, JointVectord::Constant(6, 3.0));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(qdd[i].value(), qdd_value[i], 1e-12);
+    for (int r = 0; r < 6; ++r) {
+      EXPECT_NEAR(J_ddot(r, i).value(), J_ddot_value(r, i), 1e-12);
+      EXPECT_NEAR(C(r, i).value(), C_value(r, i), 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rled::manipulator

@@ -1,0 +1,106 @@
+#include "rled/systems/manipulator/chain.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/systems/manipulator/paper_arm.h"
+
+namespace rled::manipulator {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::vector<Segment> TwoSegments() {
+  std::vector<Segment> segments(2);
+  segments[0].joint.name = "shoulder";
+  segments[1].joint.name = "elbow";
+  segments[0].link.inertia.mass = 1.0;
+  segments[1].link.inertia.mass = 2.0;
+  segments[1].joint.placement.translation() << 0.3, 0.0, 0.0;
+  return segments;
+}
+
+std::string MessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no exception";
+}
+
+TEST(ChainTest, AccessorsReturnTheSegmentsData) {
+  auto segments = TwoSegments();
+  segments[0].joint.lower_limit = -1.0;
+  segments[0].joint.upper_limit = 2.0;
+  segments[1].joint.rotor_inertia = 0.5;
+  segments[1].joint.viscous_friction = 0.25;
+  segments[1].joint.axis = Eigen::Vector3d(0.0, 0.0, 2.0);  // normalised by Chain
+  const Chain chain("two", segments);
+  EXPECT_EQ(chain.num_joints(), 2);
+  EXPECT_EQ(chain.lower_limits()[0], -1.0);
+  EXPECT_EQ(chain.upper_limits()[0], 2.0);
+  EXPECT_EQ(chain.rotor_inertias()[1], 0.5);
+  EXPECT_EQ(chain.viscous_frictions()[1], 0.25);
+  EXPECT_EQ(chain.joint(1).axis, Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(chain.constants(1).axis_kind, AxisKind::kZ);
+  EXPECT_EQ(chain.gravity(), Eigen::Vector3d(0, 0, -9.81));
+  EXPECT_EQ(chain.JointLabel(1), "joint 2 'elbow' of chain 'two'");
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.translation() << 0, 0, 0.1;
+  EXPECT_EQ(chain.WithTool(tool).tool_in_last_link().translation().z(), 0.1);
+  EXPECT_EQ(chain.WithGravity(Eigen::Vector3d::Zero()).gravity(), Eigen::Vector3d::Zero());
+}
+
+TEST(ChainTest, MisuseNamesTheJointAndTheValue) {
+  {
+    auto s = TwoSegments();
+    s[1].joint.axis.setZero();
+    EXPECT_THAT(MessageOf([&] { Chain("two", s); }), HasSubstr("joint 2 'elbow' of chain 'two': axis has norm 0"));
+  }
+  {
+    auto s = TwoSegments();
+    s[0].link.inertia.mass = -1.0;
+    EXPECT_THAT(MessageOf([&] { Chain("two", s); }), HasSubstr("joint 1 'shoulder' of chain 'two': mass -1 kg"));
+  }
+  {
+    auto s = TwoSegments();
+    s[1].joint.lower_limit = 1.0;
+    s[1].joint.upper_limit = 0.0;
+    EXPECT_THAT(MessageOf([&] { Chain("two", s); }), HasSubstr("joint 2 'elbow' of chain 'two': limits [1, 0] rad"));
+  }
+  {
+    auto s = TwoSegments();
+    s[1].joint.placement.linear()(0, 0) = 1.1;
+    EXPECT_THAT(MessageOf([&] { Chain("two", s); }),
+                HasSubstr("joint 2 'elbow' of chain 'two': placement: rotation is not orthonormal"));
+  }
+  {
+    auto s = TwoSegments();
+    s[0].link.inertia.inertia_about_com = Eigen::Vector3d(1.0, -2.0, 1.0).asDiagonal();
+    EXPECT_THAT(MessageOf([&] { Chain("two", s); }), HasSubstr("positive semi-definite"));
+  }
+  {
+    auto s = TwoSegments();
+    s[0].joint.rotor_inertia = std::nan("");
+    EXPECT_THAT(MessageOf([&] { Chain("two", s); }), HasSubstr("rotor inertia nan"));
+  }
+  EXPECT_THAT(MessageOf([&] { Chain("none", {}); }), HasSubstr("Chain 'none': has 0 joints"));
+  EXPECT_THAT(MessageOf([&] { Chain("many", std::vector<Segment>(kMaxJoints + 1)); }), HasSubstr("has 13 joints"));
+}
+
+TEST(ChainTest, InertiaIsCarriedIntoTheJointFrame) {
+  auto s = TwoSegments();
+  s[0].link.frame_in_joint.translation() << 0.0, 0.5, 0.0;
+  s[0].link.frame_in_joint.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  s[0].link.inertia.center_of_mass << 0.1, 0.0, 0.0;
+  s[0].link.inertia.inertia_about_com = Eigen::Vector3d(1.0, 2.0, 3.0).asDiagonal();
+  const Chain chain("two", s);
+  const JointConstants& c = chain.constants(0);
+  EXPECT_LT((c.com_in_joint - Eigen::Vector3d(0.0, 0.6, 0.0)).norm(), 1e-15);
+  EXPECT_LT((c.inertia_about_com_in_joint - Eigen::Matrix3d(Eigen::Vector3d(2.0, 1.0, 3.0).asDiagonal())).norm(),
+            1e-15);
+}
+
+}  // namespace
+}  // namespace rled::manipulator

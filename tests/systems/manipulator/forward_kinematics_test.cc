@@ -1,0 +1,126 @@
+#include "rled/systems/manipulator/forward_kinematics.h"
+
+#include <numbers>
+#include <random>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/systems/manipulator/denavit_hartenberg.h"
+#include "rled/systems/manipulator/paper_arm.h"
+#include "test_utilities.h"
+
+namespace rled::manipulator {
+namespace {
+
+using ::testing::MatchesRegex;
+constexpr double kPi = std::numbers::pi;
+
+class PaperArmForwardKinematicsTest : public ::testing::Test {
+ protected:
+  Chain chain_ = paper_arm::MakeChain();
+  Workspace<double> ws_{chain_};
+};
+
+// MODEL.md §1: q = [0, π/2, 0, 0, 0, 0] gives wrist centre (0.463, 0, 0.579) and tool
+// point (0.756, 0, 0.579) with z6 = +x0.
+TEST_F(PaperArmForwardKinematicsTest, CheckPoseOfModelMd) {
+  JointVectord q(6);
+  q << 0, kPi / 2, 0, 0, 0, 0;
+  ForwardKinematics(chain_, ws_, q);
+  EXPECT_TRUE(ws_.link_frames[3].p.isApprox(Eigen::Vector3d(0.463, 0, 0.579), 1e-14)) << ws_.link_frames[3].p;
+  EXPECT_TRUE(ws_.link_frames[4].p.isApprox(Eigen::Vector3d(0.463, 0, 0.579), 1e-14));
+  EXPECT_LT((ws_.tool_frame.p - Eigen::Vector3d(0.756, 0, 0.579)).norm(), 1e-14) << ws_.tool_frame.p;
+  EXPECT_LT((ws_.tool_frame.R.col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-14);
+  // Frame 2 points along z0 (the upper arm is vertical), frame 3 at the elbow.
+  EXPECT_LT((ws_.link_frames[1].p - Eigen::Vector3d(0, 0, 0.494)).norm(), 1e-14);
+  EXPECT_LT((ws_.link_frames[2].p - Eigen::Vector3d(0, 0, 0.579)).norm(), 1e-14);
+}
+
+TEST_F(PaperArmForwardKinematicsTest, FramesAreTheProductOfTheDhTransforms) {
+  std::mt19937 rng(1);
+  const auto table = paper_arm::DhTable();
+  for (int trial = 0; trial < 50; ++trial) {
+    const JointVectord q = testing::RandomJointVector(rng, 6, kPi);
+    ForwardKinematics(chain_, ws_, q);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < 6; ++i) {
+      T = T * StandardDhTransform(table[static_cast<size_t>(i)], q[i]);
+      EXPECT_LT((T.matrix() - ws_.link_frames[static_cast<size_t>(i)].ToIsometry().matrix()).norm(), 1e-14);
+      // z_{i−1} is joint i's axis.
+      const Eigen::Vector3d z_previous =
+          i == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(ws_.link_frames[static_cast<size_t>(i - 1)].R.col(2));
+      EXPECT_LT((ws_.axis[static_cast<size_t>(i)] - z_previous).norm(), 1e-15);
+    }
+    EXPECT_LT((T.matrix() - ToolPose(chain_, ws_, q).matrix()).norm(), 1e-14);
+  }
+}
+
+TEST_F(PaperArmForwardKinematicsTest, WrongSizeIsAnErrorNamingTheSizes) {
+  JointVectord q = JointVectord::Zero(5);
+  try {
+    ForwardKinematics(chain_, ws_, q);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), MatchesRegex("ForwardKinematics: q has size 5 but chain 'paper arm' has 6 joints"));
+  }
+}
+
+TEST_F(PaperArmForwardKinematicsTest, NanIsAnErrorNamingTheJoint) {
+  JointVectord q = JointVectord::Zero(6);
+  q[2] = std::nan("");
+  try {
+    ForwardKinematics(chain_, ws_, q);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), MatchesRegex("ForwardKinematics: q.2. .joint 3 'j3' of chain 'paper arm'. is nan"));
+  }
+}
+
+TEST_F(PaperArmForwardKinematicsTest, WorkspaceOfAnotherChainIsAnError) {
+  const Chain other = paper_arm::MakeChain();
+  EXPECT_THROW(ForwardKinematics(other, ws_, JointVectord::Zero(6)), std::invalid_argument);
+}
+
+TEST(ModifiedDhForwardKinematicsTest, FramesAreTheProductOfTheCraigTransforms) {
+  std::mt19937 rng(2);
+  std::vector<DhJoint> table(5);
+  for (size_t i = 0; i < table.size(); ++i) {
+    table[i].dh = {.d = 0.1 * static_cast<double>(i), .a = 0.2 - 0.05 * static_cast<double>(i),
+                   .alpha = 0.4 * static_cast<double>(i) - 0.7, .theta_offset = 0.1 * static_cast<double>(i)};
+  }
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.translation() << 0.0, 0.0, 0.12;
+  const Chain chain = ChainFromModifiedDh("craig", table, tool);
+  Workspace<double> ws(chain);
+  for (int trial = 0; trial < 20; ++trial) {
+    const JointVectord q = testing::RandomJointVector(rng, 5, kPi);
+    ForwardKinematics(chain, ws, q);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < 5; ++i) {
+      T = T * ModifiedDhTransform(table[static_cast<size_t>(i)].dh, q[i]);
+      EXPECT_LT((T.matrix() - ws.link_frames[static_cast<size_t>(i)].ToIsometry().matrix()).norm(), 1e-14);
+      // Craig: joint i turns about z_i of its own frame.
+      EXPECT_LT((ws.axis[static_cast<size_t>(i)] - T.linear().col(2)).norm(), 1e-14);
+    }
+    EXPECT_LT(((T * tool).matrix() - ws.tool_frame.ToIsometry().matrix()).norm(), 1e-14);
+  }
+}
+
+TEST(StandardDhForwardKinematicsTest, ThetaOffsetAddsToTheJointAngle) {
+  std::vector<DhJoint> table(2);
+  table[0].dh = {.d = 0.1, .a = 0.3, .alpha = 0.5, .theta_offset = 0.25};
+  table[1].dh = {.d = -0.2, .a = 0.1, .alpha = -1.0, .theta_offset = -0.5};
+  const Chain chain = ChainFromStandardDh("offsets", table);
+  Workspace<double> ws(chain);
+  JointVectord q(2);
+  q << 0.7, -0.3;
+  ForwardKinematics(chain, ws, q);
+  DhParameters row0 = table[0].dh, row1 = table[1].dh;
+  row0.theta_offset = row1.theta_offset = 0.0;
+  const Eigen::Isometry3d expected = StandardDhTransform(row0, 0.95) * StandardDhTransform(row1, -0.8);
+  EXPECT_LT((expected.matrix() - ws.tool_frame.ToIsometry().matrix()).norm(), 1e-14);
+}
+
+}  // namespace
+}  // namespace rled::manipulator

@@ -1,0 +1,34 @@
+#include "rled/systems/manipulator/sin_cos.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace rled::manipulator {
+namespace {
+
+// Against the C library over the range of joint angles and beyond; within 2 ulp of 1.
+TEST(SinCosTest, MatchesTheLibraryToAFewUlp) {
+  std::mt19937 rng(101);
+  for (double range : {1.0, 10.0, 1000.0, 1e5, 1e7}) {
+    std::uniform_real_distribution<double> uniform(-range, range);
+    double worst = 0.0;
+    for (int i = 0; i < 100000; ++i) {
+      const double x = uniform(rng);
+      double s, c;
+      internal::SinCos(x, s, c);
+      worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+    }
+    EXPECT_LT(worst, 4.5e-16) << "range " << range;
+  }
+  double s, c;
+  for (double x : {0.0, -0.0, M_PI / 4, M_PI / 2, M_PI, -M_PI, 3 * M_PI / 2, 1e-300}) {
+    internal::SinCos(x, s, c);
+    EXPECT_NEAR(s, std::sin(x), 2.3e-16) << x;
+    EXPECT_NEAR(c, std::cos(x), 2.3e-16) << x;
+  }
+}
+
+}  // namespace
+}  // namespace rled::manipulator
