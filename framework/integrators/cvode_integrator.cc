@@ -80,8 +80,18 @@ enum Extra : int {
   kRestarts,
   kEulerBridgeSteps,
   kWarnings,
+  kNonFiniteEvaluations,
   kNumExtras
 };
+
+// Consecutive internal steps that leave t unchanged (the step has fallen below the
+// resolution of t, e.g. against a boundary beyond which f is NaN) before rled gives
+// up. CVODE itself only warns ("t + h = t") and would go on to max_num_steps.
+constexpr int kMaxStalledSteps = 10;
+
+// CVODE's constant for the smallest finite-difference increment (MIN_INC_MULT in
+// cvode_ls.c).
+constexpr double kMinIncrementMultiple = 1000.0;
 
 }  // namespace
 
@@ -98,6 +108,7 @@ struct CvodeIntegrator::Impl {
     if (nls != nullptr) SUNNonlinSolFree(nls);
     if (ls != nullptr) SUNLinSolFree(ls);
     if (matrix != nullptr) SUNMatDestroy(matrix);
+    if (ewt != nullptr) N_VDestroy(ewt);
     if (y != nullptr) N_VDestroy(y);
     if (sunctx != nullptr) SUNContext_Free(&sunctx);
   }
@@ -105,7 +116,8 @@ struct CvodeIntegrator::Impl {
   CvodeIntegrator* owner = nullptr;
   int n = 0;
   SUNContext sunctx = nullptr;
-  N_Vector y = nullptr;  // CVODE's initial state and output vector
+  N_Vector y = nullptr;    // CVODE's initial state and output vector
+  N_Vector ewt = nullptr;  // CVODE's error weights, copied for the FD Jacobian
   SUNMatrix matrix = nullptr;
   SUNLinearSolver ls = nullptr;
   SUNNonlinearSolver nls = nullptr;
@@ -121,17 +133,22 @@ struct CvodeIntegrator::Impl {
   double t_last = 0.0;
   Eigen::VectorXd x_last;
   Eigen::VectorXd xdot;  // for the Euler bridge
+  // The finite-difference Jacobian's perturbed state and its derivative.
+  Eigen::VectorXd x_perturbed, f_perturbed;
   bool needs_restart = false;
   bool fresh = true;  // no CVODE step since the last (re)initialization
 
   double counted_t_stop = std::numeric_limits<double>::quiet_NaN();
   long steps_toward_t_stop = 0;
+  int stalled_steps = 0;  // consecutive steps that did not advance t
 
   Counters last;   // CVODE's counters when last read, since the last restart
   Counters total;  // summed over restarts
   long restarts = 0;
   long euler_bridge_steps = 0;
   long warnings = 0;
+  long fd_jacobian_evaluations = 0;  // by rled's FD Jacobian, summed over restarts
+  long non_finite_evaluations = 0;   // recoverable failures reported to CVODE
 };
 
 // The functions CVODE calls back. None lets an exception escape into C.
@@ -141,8 +158,12 @@ struct CvodeCallbacks {
     try {
       const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), impl->n);
       Eigen::Map<Eigen::VectorXd> xdot(N_VGetArrayPointer(ydot), impl->n);
-      impl->owner->EvalDerivatives(t, x, xdot);
-      return 0;
+      if (impl->owner->TryEvalDerivatives(t, x, xdot)) return 0;
+      // Recoverable: CVODE retries the step shorter (a Newton iterate or a
+      // predictor of an overly long step may leave the region where f is finite).
+      // The integrator remembers what went wrong for the error should CVODE give up.
+      ++impl->non_finite_evaluations;
+      return 1;
     } catch (...) {
       impl->pending = std::current_exception();
       return -1;  // unrecoverable: CVode() returns CV_RHSFUNC_FAIL at once
@@ -170,6 +191,53 @@ struct CvodeCallbacks {
                                   std::to_string(row) + ", " + std::to_string(col) + ") = " +
                                   FormatDouble(J(row, col), 6) + " at t = " + FormatDouble(t, 17) + " s",
                               t, impl->owner->system().GetPath());
+      }
+      return 0;
+    } catch (...) {
+      impl->pending = std::current_exception();
+      return -1;
+    }
+  }
+
+  // rled's finite-difference Jacobian: CVODE's cvLsDenseDQJac (SUNDIALS 6.4,
+  // cvode_ls.c) with its increments, but evaluated through TryEvalDerivatives()
+  // (counted, checked) into buffers sized in DoInitialize(), so nothing is allocated.
+  // fy = f(t, y) is CVODE's, already evaluated.
+  static int FiniteDifferenceJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data,
+                                      N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+    auto* impl = static_cast<CvodeIntegrator::Impl*>(user_data);
+    try {
+      const int n = impl->n;
+      // The weights 1/(rtol·|y_i| + atol) CVODE uses at this step, and its step size.
+      if (CVodeGetErrWeights(impl->mem, impl->ewt) < 0) return -1;
+      sunrealtype h = 0.0;
+      if (CVodeGetCurrentStep(impl->mem, &h) < 0) return -1;
+      const double* w = N_VGetArrayPointer(impl->ewt);
+      const double* f0 = N_VGetArrayPointer(fy);
+      const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), n);
+      const Eigen::Map<const Eigen::VectorXd> f(f0, n);
+      Eigen::Map<Eigen::MatrixXd> J(SUNDenseMatrix_Data(jac), n, n);
+
+      constexpr double uround = std::numeric_limits<double>::epsilon();
+      const double srur = std::sqrt(uround);
+      double sum = 0.0;  // N_VWrmsNorm(fy, ewt), in CVODE's order
+      for (int i = 0; i < n; ++i) sum += (f0[i] * w[i]) * (f0[i] * w[i]);
+      const double fnorm = std::sqrt(sum / n);
+      const double min_increment = fnorm != 0.0 ? kMinIncrementMultiple * std::abs(h) * uround * n * fnorm : 1.0;
+
+      impl->x_perturbed = x;
+      for (int j = 0; j < n; ++j) {
+        const double xj = x[j];
+        const double increment = std::max(srur * std::abs(xj), min_increment / w[j]);
+        impl->x_perturbed[j] = xj + increment;
+        ++impl->fd_jacobian_evaluations;
+        if (!impl->owner->TryEvalDerivatives(t, impl->x_perturbed, impl->f_perturbed)) {
+          ++impl->non_finite_evaluations;
+          return 1;  // recoverable, as CVODE's own DQ Jacobian passes on f's flag
+        }
+        impl->x_perturbed[j] = xj;
+        const double inverse = 1.0 / increment;
+        J.col(j) = inverse * (impl->f_perturbed - f);  // N_VLinearSum(1/σ, f_j, −1/σ, fy)
       }
       return 0;
     } catch (...) {
@@ -222,6 +290,15 @@ CvodeIntegrator::CvodeIntegrator(CvodeOptions options) : options_(std::move(opti
     fail("initial_step", str(options_.initial_step), "not exceed max_step");
   }
   if (options_.max_num_steps <= 0) fail("max_num_steps", std::to_string(options_.max_num_steps), "be positive");
+  using FdJacobian = CvodeOptions::FiniteDifferenceJacobian;
+  if (options_.finite_difference_jacobian != FdJacobian::kRled &&
+      options_.finite_difference_jacobian != FdJacobian::kCvode) {
+    fail("finite_difference_jacobian", std::to_string(static_cast<int>(options_.finite_difference_jacobian)),
+         "be kRled or kCvode");
+  }
+  if (options_.jacobian && options_.finite_difference_jacobian != FdJacobian::kRled) {
+    fail("finite_difference_jacobian", "kCvode", "be kRled (the default) when a user jacobian is given");
+  }
   const int highest_order = options_.method == CvodeOptions::Method::kBdf ? 5 : 12;
   if (options_.max_order < 0 || options_.max_order > highest_order) {
     fail("max_order", std::to_string(options_.max_order),
@@ -245,6 +322,9 @@ void CvodeIntegrator::DoInitialize() {
   impl.t_last = context().get_time();
   impl.x_last = context().get_continuous_state();
   impl.xdot.setZero(impl.n);
+  impl.x_perturbed.setZero(impl.n);
+  impl.f_perturbed.setZero(impl.n);
+  // Initialize() cleared the extras; name them again (DoStep only updates values).
   auto& extra = mutable_statistics().extra;
   extra = {{"internal_steps", 0},
            {"integrator_rhs_evaluations", 0},
@@ -258,7 +338,8 @@ void CvodeIntegrator::DoInitialize() {
            {"last_step_size", 0},
            {"restarts", 0},
            {"euler_bridge_steps", 0},
-           {"warnings", 0}};
+           {"warnings", 0},
+           {"non_finite_evaluations", 0}};
   if (impl.n == 0) return;  // nothing to integrate; DoStep just advances time
 
   auto check = [this](int flag, const char* function) {
@@ -295,7 +376,13 @@ void CvodeIntegrator::DoInitialize() {
     impl.ls = SUNLinSol_Dense(impl.y, impl.matrix, impl.sunctx);
     check_ptr(impl.ls, "SUNLinSol_Dense");
     check(CVodeSetLinearSolver(impl.mem, impl.ls, impl.matrix), "CVodeSetLinearSolver");
-    if (options_.jacobian) check(CVodeSetJacFn(impl.mem, &CvodeCallbacks::Jacobian), "CVodeSetJacFn");
+    if (options_.jacobian) {
+      check(CVodeSetJacFn(impl.mem, &CvodeCallbacks::Jacobian), "CVodeSetJacFn");
+    } else if (options_.finite_difference_jacobian == CvodeOptions::FiniteDifferenceJacobian::kRled) {
+      impl.ewt = N_VClone(impl.y);
+      check_ptr(impl.ewt, "N_VClone");
+      check(CVodeSetJacFn(impl.mem, &CvodeCallbacks::FiniteDifferenceJacobian), "CVodeSetJacFn");
+    }  // else CVODE's own difference quotients (no CVodeSetJacFn)
   } else {
     // Adams is for non-stiff problems, where fixed-point (functional) iteration
     // converges: no Jacobian, no linear solves, no n×n storage. Newton would only
@@ -323,6 +410,8 @@ void CvodeIntegrator::Restart() {
   if (flag < 0) ThrowCvodeFailure(flag, impl.t_last);
   impl.last = {};  // CVODE's counters restart from zero
   ++impl.restarts;
+  impl.stalled_steps = 0;
+  clear_non_finite_derivative();  // what went non-finite before the restart is moot
   impl.needs_restart = false;
   impl.fresh = true;
 }
@@ -381,19 +470,30 @@ void CvodeIntegrator::UpdateStatistics() {
   extra[kConvergenceFailures].second = static_cast<double>(impl.total.convergence_failures);
   extra[kNonlinearIterations].second = static_cast<double>(impl.total.nonlinear_iterations);
   extra[kJacobianEvaluations].second = static_cast<double>(impl.total.jacobian_evaluations);
-  extra[kFdJacobianRhsEvaluations].second = static_cast<double>(impl.total.fd_jacobian_rhs_evaluations);
+  // One of the two is 0: CVODE counts its own DQ Jacobian's evaluations, rled its.
+  extra[kFdJacobianRhsEvaluations].second =
+      static_cast<double>(impl.total.fd_jacobian_rhs_evaluations + impl.fd_jacobian_evaluations);
   extra[kLinearSolverSetups].second = static_cast<double>(impl.total.linear_solver_setups);
   extra[kLastOrder].second = order;
   extra[kLastStepSize].second = h_last;
   extra[kRestarts].second = static_cast<double>(impl.restarts);
   extra[kWarnings].second = static_cast<double>(impl.warnings);
+  extra[kNonFiniteEvaluations].second = static_cast<double>(impl.non_finite_evaluations);
 }
 
 void CvodeIntegrator::ThrowCvodeFailure(int flag, double t) {
   std::string message = "integrator '" + name() + "': CVODE failed at t = " + FormatDouble(t, 17) + " s with " +
                         FlagName(flag) + " (flag " + std::to_string(flag) + ")";
   if (!impl_->message.empty()) message += ": " + impl_->message;
+  // A NaN or Inf derivative on the way to this t_stop (reported to CVODE as
+  // recoverable) is the likely cause of the failure: name it.
+  message += NonFiniteSuffix();
   throw SimulationError(message, t, system().GetPath());
+}
+
+std::string CvodeIntegrator::NonFiniteSuffix() const {
+  const NonFiniteDerivative& bad = last_non_finite_derivative();
+  return bad.index >= 0 ? "; last non-finite derivative: " + DescribeNonFiniteDerivative(bad) : std::string();
 }
 
 void CvodeIntegrator::DoStep(double t_stop) {
@@ -413,6 +513,8 @@ void CvodeIntegrator::DoStep(double t_stop) {
   if (t_stop != impl.counted_t_stop) {
     impl.counted_t_stop = t_stop;
     impl.steps_toward_t_stop = 0;
+    // Errors name the last non-finite derivative met on the way to this t_stop.
+    clear_non_finite_derivative();
   }
   if (impl.steps_toward_t_stop >= options_.max_num_steps) {
     sunrealtype h = 0.0;
@@ -420,7 +522,8 @@ void CvodeIntegrator::DoStep(double t_stop) {
     throw SimulationError("integrator '" + name() + "': CV_TOO_MUCH_WORK at t = " + FormatDouble(impl.t_last, 17) +
                               " s: max_num_steps = " + std::to_string(options_.max_num_steps) +
                               " internal steps taken toward t_stop = " + FormatDouble(t_stop, 17) +
-                              " s without reaching it (last step " + FormatDouble(h, 3) + " s)",
+                              " s without reaching it (last step " + FormatDouble(h, 3) + " s)" +
+                              NonFiniteSuffix(),
                           impl.t_last, system().GetPath());
   }
   ++impl.steps_toward_t_stop;
@@ -462,6 +565,19 @@ void CvodeIntegrator::DoStep(double t_stop) {
   // At the stop time CVODE returns t_stop itself (interpolating the state there);
   // the comparison guards the contract should it ever return a rounded time.
   const double t_new = (flag == CV_TSTOP_RETURN || t_reached >= t_stop) ? t_stop : t_reached;
+  impl.stalled_steps = t_new > t ? 0 : impl.stalled_steps + 1;
+  if (impl.stalled_steps >= kMaxStalledSteps) {
+    impl.needs_restart = true;
+    context().SetTime(impl.t_last);
+    context().get_mutable_continuous_state() = impl.x_last;
+    sunrealtype h = 0.0;
+    CVodeGetLastStep(impl.mem, &h);
+    throw SimulationError("integrator '" + name() + "': at t = " + FormatDouble(t, 17) + " s the step has fallen to " +
+                              FormatDouble(h, 3) + " s, below the resolution of t, and the time no longer advances (" +
+                              std::to_string(kMaxStalledSteps) + " steps)" +
+                              NonFiniteSuffix(),
+                          t, system().GetPath());
+  }
   impl.x_last = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(impl.y), impl.n);
   impl.t_last = t_new;
   AcceptStep(t_new, impl.x_last);

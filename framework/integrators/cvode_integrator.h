@@ -34,11 +34,24 @@ struct CvodeOptions {
   /// (e.g. 2 for BDF) when the system has eigenvalues near the imaginary axis.
   int max_order = 0;
   /// J = ∂f/∂x at (t, x), written into the n×n `jacobian`, with the other inputs
-  /// and the discrete state as in the context. Empty: CVODE approximates J by
-  /// finite differences, n derivative evaluations each time. Used by kBdf only
-  /// (fixed-point iteration needs no Jacobian).
+  /// and the discrete state as in the context. Empty: J is approximated by finite
+  /// differences (see finite_difference_jacobian), n derivative evaluations each
+  /// time. Used by kBdf only (fixed-point iteration needs no Jacobian).
   std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> jacobian)>
       jacobian = {};
+  /// Who computes the finite-difference Jacobian when `jacobian` is empty (kBdf).
+  /// Both perturb each state j by CVODE's increment
+  ///   σ_j = max(sqrt(u)·|x_j|, σ_min / w_j),  σ_min = 1000·|h|·u·n·‖f‖_wrms  (1 if f = 0),
+  /// with u the unit roundoff, w CVODE's error weights and h the current step, so
+  /// both give the same Jacobian and the same trajectory.
+  ///  - kRled (default): rled's own (CVodeSetJacFn), with buffers sized in
+  ///    Initialize(): Step() allocates nothing. Its evaluations go through
+  ///    TryEvalDerivatives(): a non-finite one is a recoverable failure for CVODE.
+  ///  - kCvode: CVODE's built-in cvLsDenseDQJac, which in SUNDIALS 6.4 mallocs
+  ///    three small blocks each time it rebuilds J (about every 20 steps). Kept to
+  ///    cross-check rled's, or should a later SUNDIALS improve on it.
+  /// Must be kRled when `jacobian` is given.
+  enum class FiniteDifferenceJacobian { kRled, kCvode } finite_difference_jacobian = FiniteDifferenceJacobian::kRled;
 };
 
 /// SUNDIALS CVODE (Hindmarsh et al., ACM TOMS 31, 2005): variable-order,
@@ -53,9 +66,12 @@ struct CvodeOptions {
 ///
 /// Errors: an exception thrown by the system's derivatives (or by the user
 /// Jacobian) is caught before it can unwind through CVODE's C code and rethrown,
-/// unchanged, from Step(). A CVODE failure becomes an rled::SimulationError with
-/// CVODE's flag name (e.g. CV_TOO_MUCH_ACC, CV_CONV_FAILURE), its message and the
-/// time; the context is then left at the last accepted time and state.
+/// unchanged, from Step(). A NaN or Inf derivative is a recoverable failure for
+/// CVODE, which retries the step shorter; should CVODE then fail, its error names
+/// the state and system that went non-finite. A CVODE failure becomes an
+/// rled::SimulationError with CVODE's flag name (e.g. CV_TOO_MUCH_ACC,
+/// CV_CONV_FAILURE), its message and the time; the context is then left at the
+/// last accepted time and state.
 ///
 /// Statistics: `steps` counts Step() calls (= CVODE's internal steps, except for
 /// tiny stop intervals right after a restart, which are bridged by one explicit
@@ -64,7 +80,8 @@ struct CvodeOptions {
 /// including those CVODE spends on finite-difference Jacobians. `extra` holds
 /// CVODE's own counters summed over restarts (see docs/integrators.md).
 ///
-/// All SUNDIALS memory is created in Initialize(); Step() does not allocate.
+/// All SUNDIALS memory is created in Initialize(); Step() does not allocate (with
+/// FiniteDifferenceJacobian::kCvode, CVODE itself does; see there).
 class CvodeIntegrator final : public Integrator {
  public:
   /// Throws std::invalid_argument naming the option for invalid options.
@@ -90,6 +107,9 @@ class CvodeIntegrator final : public Integrator {
   // Adds CVODE's counters since the last call to the statistics.
   void UpdateStatistics();
   [[noreturn]] void ThrowCvodeFailure(int flag, double t);
+  // "; last non-finite derivative: ..." naming what TryEvalDerivatives() last found
+  // on the way to the current t_stop, or "".
+  std::string NonFiniteSuffix() const;
 
   // Called by CVODE (C linkage-compatible static functions, see the .cc).
   friend struct CvodeCallbacks;

@@ -37,6 +37,12 @@ constexpr double kMaxFactor = 5.0;
 constexpr double kMaxStretch = 1.01;
 // Steps shorter than this many ulps of t cannot advance t meaningfully.
 constexpr double kTimeResolutionUlps = 16.0;
+// A step whose trial stage has a non-finite derivative is retried this much shorter.
+// The error estimate says nothing then, so the cut is a fixed, firm one.
+constexpr double kNonFiniteStageFactor = 0.25;
+
+// Indices into IntegratorStatistics::extra, named in DoInitialize().
+enum Extra : int { kLastStepSize, kSmallestStep, kLargestStep, kNonFiniteRejections };
 
 }  // namespace
 
@@ -55,8 +61,11 @@ void DormandPrince54Integrator::DoInitialize() {
   fsal_valid_ = false;
   smallest_step_ = std::numeric_limits<double>::infinity();
   largest_step_ = 0.0;
-  // Names are set once here; DoStep only updates the values (no allocation).
-  mutable_statistics().extra = {{"last_step_size", 0.0}, {"smallest_step", 0.0}, {"largest_step", 0.0}};
+  non_finite_rejections_ = 0;
+  // Initialize() cleared the extras; name them again here. DoStep only updates the
+  // values (no allocation).
+  mutable_statistics().extra = {
+      {"last_step_size", 0.0}, {"smallest_step", 0.0}, {"largest_step", 0.0}, {"non_finite_rejections", 0.0}};
 }
 
 void DormandPrince54Integrator::DoReset() {
@@ -77,7 +86,7 @@ double DormandPrince54Integrator::ErrorNorm() const {
   return std::sqrt(sum / static_cast<double>(err_.size()));
 }
 
-double DormandPrince54Integrator::StartingStep(double t, double max_probe) {
+double DormandPrince54Integrator::StartingStep(double t, double max_probe, double h_min) {
   // Hairer, Nørsett & Wanner I, §II.4 ("Starting step size"): a step whose
   // explicit Euler increment is 1% of the state, then corrected with an estimate
   // of the second derivative so that the local error is about the tolerance.
@@ -95,8 +104,13 @@ double DormandPrince54Integrator::StartingStep(double t, double max_probe) {
   double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
   // The probe must not look past t_stop: inputs beyond it may not be meaningful.
   h0 = std::min({h0, max_probe, options_.max_step});
-  stage_ = x0_ + h0 * k1_;
-  EvalDerivatives(t + h0, stage_, k2_);
+  // A probe that leaves the region where f is finite is retried closer to t.
+  for (;;) {
+    stage_ = x0_ + h0 * k1_;
+    if (TryEvalDerivatives(t + h0, stage_, k2_)) break;
+    if (h0 <= h_min) ThrowNonFiniteStage(t, h0, h_min);
+    h0 = std::max(kNonFiniteStageFactor * h0, h_min);
+  }
   double d2 = 0.0;
   for (Eigen::Index i = 0; i < x0_.size(); ++i) {
     const double scale = atol + rtol * std::abs(x0_[i]);
@@ -113,9 +127,38 @@ void DormandPrince54Integrator::UpdateExtraStatistics(double h) {
   smallest_step_ = std::min(smallest_step_, h);
   largest_step_ = std::max(largest_step_, h);
   auto& extra = mutable_statistics().extra;
-  extra[0].second = h;
-  extra[1].second = smallest_step_;
-  extra[2].second = largest_step_;
+  extra[kLastStepSize].second = h;
+  extra[kSmallestStep].second = smallest_step_;
+  extra[kLargestStep].second = largest_step_;
+}
+
+bool DormandPrince54Integrator::TryStages(double t, double h, double t_end) {
+  stage_ = x0_ + (h * a21) * k1_;
+  if (!TryEvalDerivatives(t + c2 * h, stage_, k2_)) return false;
+  stage_ = x0_ + h * (a31 * k1_ + a32 * k2_);
+  if (!TryEvalDerivatives(t + c3 * h, stage_, k3_)) return false;
+  stage_ = x0_ + h * (a41 * k1_ + a42 * k2_ + a43 * k3_);
+  if (!TryEvalDerivatives(t + c4 * h, stage_, k4_)) return false;
+  stage_ = x0_ + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
+  if (!TryEvalDerivatives(t + c5 * h, stage_, k5_)) return false;
+  stage_ = x0_ + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
+  if (!TryEvalDerivatives(t_end, stage_, k6_)) return false;
+  x1_ = x0_ + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+  return TryEvalDerivatives(t_end, x1_, k7_);
+}
+
+void DormandPrince54Integrator::ThrowNonFiniteStage(double t, double h, double h_min) {
+  // Leave the context at the last accepted point, not at a trial stage.
+  context().SetTime(t);
+  context().get_mutable_continuous_state() = x0_;
+  const NonFiniteDerivative& bad = last_non_finite_derivative();
+  std::ostringstream s;
+  s << DescribeNonFiniteDerivative(bad) << ", at a trial stage of a step from t = ";
+  s.precision(17);
+  s << t;
+  s.precision(3);
+  s << " s; the step could not be reduced further (h = " << h << " s, minimum step " << h_min << " s)";
+  throw SimulationError(s.str(), bad.t, system().GetPath());
 }
 
 void DormandPrince54Integrator::DoStep(double t_stop) {
@@ -132,10 +175,10 @@ void DormandPrince54Integrator::DoStep(double t_stop) {
     EvalDerivatives(t, x0_, k1_);
   }
   fsal_valid_ = false;  // until this step is accepted
-  if (h_next_ <= 0.0) h_next_ = StartingStep(t, t_stop - t);
-
   const double h_min = std::max(options_.min_step,
                                 kTimeResolutionUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
+  if (h_next_ <= 0.0) h_next_ = StartingStep(t, t_stop - t, h_min);
+
   bool rejected = false;
   for (;;) {
     // Clip (or stretch by at most 1%) to land exactly on t_stop.
@@ -148,18 +191,16 @@ void DormandPrince54Integrator::DoStep(double t_stop) {
       t_end = t_stop;
     }
 
-    stage_ = x0_ + (h * a21) * k1_;
-    EvalDerivatives(t + c2 * h, stage_, k2_);
-    stage_ = x0_ + h * (a31 * k1_ + a32 * k2_);
-    EvalDerivatives(t + c3 * h, stage_, k3_);
-    stage_ = x0_ + h * (a41 * k1_ + a42 * k2_ + a43 * k3_);
-    EvalDerivatives(t + c4 * h, stage_, k4_);
-    stage_ = x0_ + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
-    EvalDerivatives(t + c5 * h, stage_, k5_);
-    stage_ = x0_ + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
-    EvalDerivatives(t_end, stage_, k6_);
-    x1_ = x0_ + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
-    EvalDerivatives(t_end, x1_, k7_);
+    if (!TryStages(t, h, t_end)) {
+      // A trial stage left the region where f is finite: the step was too long.
+      CountRejectedStep();
+      rejected = true;
+      ++non_finite_rejections_;
+      mutable_statistics().extra[kNonFiniteRejections].second = static_cast<double>(non_finite_rejections_);
+      if (h <= h_min) ThrowNonFiniteStage(t, h, h_min);
+      h_next_ = std::max(kNonFiniteStageFactor * h, h_min);
+      continue;
+    }
     err_ = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
     const double err = ErrorNorm();  // NaN or Inf when the trial state overflowed
 

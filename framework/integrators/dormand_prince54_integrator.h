@@ -23,6 +23,13 @@ namespace rled {
 /// throws an rled::SimulationError; the context is left at the last accepted
 /// time and state.
 ///
+/// Non-finite trial stages: a NaN or Inf derivative at a trial stage (an overly
+/// long step can leave the region where the system is defined) rejects the step
+/// and retries with a quarter of it. Only when the step cannot be reduced below
+/// min_step does the integrator throw the SimulationError naming the state, its
+/// system and the time, as EvalDerivatives() does. A non-finite derivative at the
+/// accepted point itself cannot be stepped around and throws at once.
+///
 /// The default of the Simulator. For stiff systems (time constants far apart,
 /// e.g. motor inductances against arm dynamics) prefer CvodeIntegrator (BDF).
 class DormandPrince54Integrator final : public Integrator {
@@ -42,7 +49,13 @@ class DormandPrince54Integrator final : public Integrator {
 
   // Hairer's starting step (Hairer, Nørsett & Wanner I, §II.4) from (t, x0_, k1_),
   // limited to `max_h`.
-  double StartingStep(double t, double max_h);
+  double StartingStep(double t, double max_h, double h_min);
+  // Stages 2–7 and x1_ for a step h from (t, x0_, k1_) ending at t_end; false as
+  // soon as a stage's derivative is not finite (TryEvalDerivatives()).
+  bool TryStages(double t, double h, double t_end);
+  // Throws the SimulationError for a non-finite trial stage that a step of
+  // `h` >= `h_min` from `t` could not avoid, after restoring the context to (t, x0_).
+  [[noreturn]] void ThrowNonFiniteStage(double t, double h, double h_min);
   // The scaled RMS norm of err_ (see class comment).
   double ErrorNorm() const;
   void UpdateExtraStatistics(double h);
@@ -56,6 +69,7 @@ class DormandPrince54Integrator final : public Integrator {
   double t_last_ = 0.0;
   double smallest_step_ = 0.0;
   double largest_step_ = 0.0;
+  long non_finite_rejections_ = 0;
 
   Eigen::VectorXd x0_, x1_, stage_, err_;
   Eigen::VectorXd k1_, k2_, k3_, k4_, k5_, k6_, k7_;

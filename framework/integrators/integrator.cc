@@ -6,6 +6,7 @@
 
 #include "rled/framework/context.h"
 #include "rled/framework/error.h"
+#include "rled/framework/integrators/integrator_util.h"
 #include "rled/framework/system.h"
 
 namespace rled {
@@ -31,7 +32,8 @@ void Integrator::Initialize(const System& system, Context* context) {
   system_ = &system;
   context_ = context;
   num_states_ = system.num_continuous_states();
-  statistics_ = {};
+  statistics_ = {};  // `extra` too: DoInitialize() names them again
+  last_non_finite_ = {};
   DoInitialize();
 }
 
@@ -44,21 +46,31 @@ void Integrator::Step(double t_stop) {
   DoStep(t_stop);
 }
 
-void Integrator::EvalDerivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
-                                 Eigen::Ref<Eigen::VectorXd> xdot) {
+bool Integrator::TryEvalDerivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                    Eigen::Ref<Eigen::VectorXd> xdot) {
   context_->SetTime(t);
   context_->get_mutable_continuous_state() = x;
   system_->CalcTimeDerivatives(*context_, xdot);
   ++statistics_.derivative_evaluations;
-  if (!xdot.allFinite()) {
-    Eigen::Index bad = 0;
-    while (bad < xdot.size() && std::isfinite(xdot[bad])) ++bad;
-    const double value = xdot[bad];
-    throw SimulationError("the time derivative of " + system_->DescribeContinuousState(static_cast<int>(bad)) +
-                              " is " + (std::isnan(value) ? "NaN" : "infinite") + " at t = " + FormatTime(t) +
-                              " s (integrator '" + name() + "')",
-                          t, system_->GetPath());
+  if (xdot.allFinite()) return true;
+  Eigen::Index bad = 0;
+  while (bad < xdot.size() && std::isfinite(xdot[bad])) ++bad;
+  last_non_finite_ = {static_cast<int>(bad), t, xdot[bad]};
+  return false;
+}
+
+void Integrator::EvalDerivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                 Eigen::Ref<Eigen::VectorXd> xdot) {
+  if (!TryEvalDerivatives(t, x, xdot)) {
+    throw SimulationError(DescribeNonFiniteDerivative(last_non_finite_), t, system_->GetPath());
   }
+}
+
+std::string Integrator::DescribeNonFiniteDerivative(const NonFiniteDerivative& bad) const {
+  if (bad.index < 0) return "no non-finite derivative";
+  return "the time derivative of " + system_->DescribeContinuousState(bad.index) + " is " +
+         (std::isnan(bad.value) ? "NaN" : "infinite") + " at t = " + FormatTime(bad.t) + " s (integrator '" +
+         name() + "')";
 }
 
 void Integrator::AcceptStep(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
@@ -69,8 +81,8 @@ void Integrator::AcceptStep(double t, const Eigen::Ref<const Eigen::VectorXd>& x
 
 FixedStepIntegrator::FixedStepIntegrator(const char* name, double step_size) : step_size_(step_size) {
   if (!(step_size > 0.0) || !std::isfinite(step_size)) {
-    throw std::invalid_argument(std::string("integrator '") + name + "': step_size = " + std::to_string(step_size) +
-                                " s; it must be positive and finite");
+    throw std::invalid_argument(std::string("integrator '") + name + "': step_size = " +
+                                internal::FormatShortest(step_size) + " s; it must be positive and finite");
   }
 }
 

@@ -41,7 +41,9 @@ class Integrator {
   virtual bool is_error_controlled() const { return false; }
 
   /// Binds to `system` and its root `context`, sizes every buffer (the only
-  /// allocations), and resets statistics.
+  /// allocations), and resets statistics. This clears `extra` too, so an integrator
+  /// (re-)creates its named extras in DoInitialize(), and Step() only updates their
+  /// values (which allocates nothing).
   void Initialize(const System& system, Context* context);
   /// Forgets history after a discontinuity at the context's current time and state.
   void Reset() { DoReset(); }
@@ -62,9 +64,31 @@ class Integrator {
   virtual void DoStep(double t_stop) = 0;
 
   /// xdot = f(t, x): sets the context's time and continuous state, evaluates, counts,
-  /// and checks that every derivative is finite.
+  /// and checks that every derivative is finite; throws an rled::SimulationError
+  /// (DescribeNonFiniteDerivative()) if one is not.
   void EvalDerivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
                        Eigen::Ref<Eigen::VectorXd> xdot);
+  /// Like EvalDerivatives() (and counted the same way), but a NaN or infinite
+  /// derivative makes it return false instead of throwing, and is remembered in
+  /// last_non_finite_derivative(). For trial points that a method can give up by
+  /// retrying with a smaller step (Runge–Kutta stages, CVODE's Newton iterates).
+  /// Does not allocate. Exceptions thrown by the system itself still propagate.
+  [[nodiscard]] bool TryEvalDerivatives(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                        Eigen::Ref<Eigen::VectorXd> xdot);
+
+  /// A derivative that was not finite: the first non-finite entry of one evaluation.
+  struct NonFiniteDerivative {
+    int index = -1;  // into the continuous state; -1: none since the last clear
+    double t = 0.0;
+    double value = 0.0;  // NaN or ±inf
+  };
+  /// The last non-finite derivative met by TryEvalDerivatives() or EvalDerivatives()
+  /// since Initialize() or clear_non_finite_derivative().
+  const NonFiniteDerivative& last_non_finite_derivative() const { return last_non_finite_; }
+  void clear_non_finite_derivative() { last_non_finite_ = {}; }
+  /// "the time derivative of state 'v' (index 1 of 'plant/arm') is NaN at t = 0.5 s
+  /// (integrator 'dopri54')": the message EvalDerivatives() throws.
+  std::string DescribeNonFiniteDerivative(const NonFiniteDerivative& bad) const;
   /// Stores an accepted step's result into the context (and counts the step).
   void AcceptStep(double t, const Eigen::Ref<const Eigen::VectorXd>& x);
   void CountRejectedStep() { ++statistics_.rejected_steps; }
@@ -80,6 +104,7 @@ class Integrator {
   Context* context_ = nullptr;
   int num_states_ = 0;
   IntegratorStatistics statistics_;
+  NonFiniteDerivative last_non_finite_;
 };
 
 /// Fixed-step methods share a step size h; a step is min(h, t_stop − t).

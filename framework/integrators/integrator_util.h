@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <sstream>
+#include <string>
 
 namespace rled::internal {
 
@@ -35,6 +38,21 @@ inline FixedStep ChooseFixedStep(double t, double t_stop, double h) {
   const double remaining = t_stop - t;
   if (remaining <= kMaxStepStretch * h) return {remaining, t_stop};
   return {h, t + h};
+}
+
+/// `value` with as few significant digits as read back to the same double (at most
+/// 17, i.e. %.17g, which always round-trips): 1e-9 prints as "1e-09", not as
+/// std::to_string's "0.000000" nor as %.17g's "1.0000000000000001e-09".
+inline std::string FormatShortest(double value) {
+  std::string text;
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::ostringstream s;
+    s.precision(precision);
+    s << value;
+    text = s.str();
+    if (!std::isfinite(value) || std::strtod(text.c_str(), nullptr) == value) break;
+  }
+  return text;
 }
 
 }  // namespace rled::internal

@@ -21,6 +21,10 @@ namespace rled {
 /// Before the first sample (and as the default state of every new context) the held
 /// value is the initial value: zero, or the one given to the constructor; per context,
 /// SetHeldValue() changes it.
+///
+/// Timing: the Simulator applies the sample due at t_k at the start of the step that
+/// leaves t_k, after the publishes at t_k ran (as in Drake). So a logger at exactly t_k
+/// records the value held before the sample, and a run ending at t_k does not take it.
 class ZeroOrderHold final : public LeafSystem {
  public:
   /// `period` > 0 and finite, `offset` >= 0 and finite, `size` >= 1; held value 0.

@@ -4,3 +4,5 @@ if(NOT RLED_DEV_SKIP_SYSTEMS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/manipulator/
   add_subdirectory(manipulator)
 endif()
 add_subdirectory(trajectories)
+add_subdirectory(actuators)
+add_subdirectory(disturbances)

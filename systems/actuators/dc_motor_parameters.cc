@@ -1,0 +1,111 @@
+#include "rled/systems/actuators/dc_motor_parameters.h"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rled::actuators {
+namespace {
+
+// Shortest text that reads back to the same double, so that an error shows the exact
+// offending value ("0.0015", "nan", "-inf"), not a 6-digit rounding of it.
+std::string FormatDouble(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+struct Field {
+  const char* name;
+  const char* unit;
+  const MotorVector DcMotorParameters::*member;
+};
+
+constexpr Field kFields[] = {
+    {"R", "Ohm", &DcMotorParameters::R},     {"L", "H", &DcMotorParameters::L},
+    {"K_t", "N*m/A", &DcMotorParameters::K_t}, {"K_v", "V*s/rad", &DcMotorParameters::K_v},
+    {"V_max", "V", &DcMotorParameters::V_max},
+};
+
+void CheckSize(const DcMotorParameters& p, const char* function, const char* argument,
+               const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (x.size() != p.num_joints())
+    throw std::invalid_argument(std::string(function) + ": " + argument + " has " + std::to_string(x.size()) +
+                                " entries but the motor parameters have " + std::to_string(p.num_joints()) +
+                                " joints");
+}
+
+}  // namespace
+
+void ValidateDcMotorParameters(const DcMotorParameters& parameters, std::string_view who) {
+  const std::string prefix(who);
+  const auto n = parameters.R.size();
+  if (n < 1 || n > kMaxMotors)
+    throw std::invalid_argument(prefix + ": R has " + std::to_string(n) + " joints; must be 1.." +
+                                std::to_string(kMaxMotors));
+  for (const Field& field : kFields) {
+    const MotorVector& values = parameters.*field.member;
+    if (values.size() != n)
+      throw std::invalid_argument(prefix + ": " + field.name + " has " + std::to_string(values.size()) +
+                                  " joints but R has " + std::to_string(n) + "; every field needs one entry per joint");
+  }
+  // Positive: R, L > 0 make the armature circuit a stable first-order lag with time
+  // constant L/R; K_t, K_v > 0 fix the sign convention (positive current, positive
+  // torque; positive speed, positive back-EMF); V_max > 0 is a rating.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (const Field& field : kFields) {
+      const double value = (parameters.*field.member)[j];
+      if (!(std::isfinite(value) && value > 0.0))
+        throw std::invalid_argument(prefix + ": joint " + std::to_string(j + 1) + " (index " + std::to_string(j) +
+                                    "): " + field.name + " = " + FormatDouble(value) + " " + field.unit +
+                                    " must be positive and finite");
+    }
+  }
+}
+
+MotorVector PaperMotorKvVoltsPerRpm() {
+  MotorVector kv(6);
+  kv << 3.8, 3.8, 1.7, 0.34, 0.34, 0.34;
+  return kv;
+}
+
+DcMotorParameters PaperMotorParameters() {
+  // MODEL.md §2, table of the RLED arm [paper]. L is given in mH there.
+  DcMotorParameters p;
+  p.R.resize(6);
+  p.L.resize(6);
+  p.K_t.resize(6);
+  p.V_max.resize(6);
+  p.R << 2.0, 2.0, 1.4, 0.07, 0.07, 0.07;
+  p.L << 1.5e-3, 1.5e-3, 1.8e-3, 0.06e-3, 0.06e-3, 0.06e-3;
+  p.K_t << 33.0, 33.0, 15.0, 2.9, 2.9, 2.9;
+  p.V_max << 100.0, 100.0, 100.0, 24.0, 24.0, 24.0;
+  // K_v from the V/rpm column (the table's V·s/rad column is this, rounded to 5 digits).
+  p.K_v = PaperMotorKvVoltsPerRpm().unaryExpr([](double kv) { return VoltsPerRpmToVoltSecondsPerRad(kv); });
+  return p;
+}
+
+MotorVector ElectricalTimeConstants(const DcMotorParameters& parameters) {
+  return parameters.L.cwiseQuotient(parameters.R);
+}
+
+MotorVector CalcCurrentDerivative(const DcMotorParameters& parameters, const Eigen::Ref<const Eigen::VectorXd>& v,
+                                  const Eigen::Ref<const Eigen::VectorXd>& i,
+                                  const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                                  const Eigen::Ref<const Eigen::VectorXd>& w_A) {
+  CheckSize(parameters, "CalcCurrentDerivative", "v", v);
+  CheckSize(parameters, "CalcCurrentDerivative", "i", i);
+  CheckSize(parameters, "CalcCurrentDerivative", "qdot", qdot);
+  CheckSize(parameters, "CalcCurrentDerivative", "w_A", w_A);
+  // L di/dt = v − R i − K_v q̇ − w_A (MODEL.md §2). Divided by L rather than multiplied
+  // by a stored 1/L: one rounding fewer, and the cost is the same for six joints.
+  return (v - parameters.R.cwiseProduct(i) - parameters.K_v.cwiseProduct(qdot) - w_A).cwiseQuotient(parameters.L);
+}
+
+MotorVector CalcTorque(const DcMotorParameters& parameters, const Eigen::Ref<const Eigen::VectorXd>& i) {
+  CheckSize(parameters, "CalcTorque", "i", i);
+  return parameters.K_t.cwiseProduct(i);
+}
+
+}  // namespace rled::actuators

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "rled/framework/leaf_system.h"
+#include "rled/systems/actuators/dc_motor_parameters.h"
+
+namespace rled::actuators {
+
+/// The DC motors of all joints, one armature circuit each (MODEL.md §2):
+///   L di/dt = v − R i − K_v q̇ − w_A,   τ = K_t i.
+///
+///              ┌──────────────┐
+///   v    ───▶  │              │ ───▶ tau       (depends on state only)
+///   qdot ───▶  │   DcMotors   │
+///   w_A  ───▶  │   state: i   │ ───▶ current   (depends on state only)
+///              └──────────────┘
+///
+/// Ports, each of num_joints() entries, in this order:
+///   inputs  0 "v"    armature voltage (V)
+///           1 "qdot" joint velocity q̇ (rad/s), from the arm
+///           2 "w_A"  armature disturbance (V), MODEL.md §4: [1 … 1]ᵀ sin 5t
+///   outputs 0 "tau"     motor torque at the joint, K_t i (N·m)
+///           1 "current" armature current i (A)
+/// State: i (A), one per joint, named "i_1" … "i_n" (1-based, as in MODEL.md's table);
+/// 0 by default (MODEL.md §4: i(0) = 0), or the constructor's initial current.
+///
+/// Both outputs depend on the state only: τ is a function of i, not of v or q̇. That is
+/// what lets the loop arm → q̇ → motors → τ → arm close without an algebraic loop.
+///
+/// Stiffness: the electrical time constants L/R are 0.75–1.3 ms for the paper's motors
+/// (ElectricalTimeConstants), and the back-EMF through the arm's damping makes the
+/// coupled (q̇, i) mode faster still; use an implicit integrator (CVODE BDF) or an
+/// explicit one with a step well below L/R.
+///
+/// The voltage is not clipped here (MODEL.md §4: not clipped in the reference run);
+/// put a Saturation block with ±V_max in front of "v" to clip it.
+class DcMotors final : public LeafSystem {
+ public:
+  /// Validates `parameters` (ValidateDcMotorParameters) with errors naming this block,
+  /// e.g. "DcMotors 'motors': joint 4 (index 3): L = 0 H must be positive and finite".
+  DcMotors(std::string name, DcMotorParameters parameters);
+  /// As above, with the default initial current `initial_current` (A), which must have
+  /// one finite entry per joint.
+  DcMotors(std::string name, DcMotorParameters parameters, const Eigen::Ref<const Eigen::VectorXd>& initial_current);
+
+  int num_joints() const { return parameters_.num_joints(); }
+  const DcMotorParameters& parameters() const { return parameters_; }
+  /// The current every new context starts with (A).
+  const MotorVector& default_current() const { return default_current_; }
+
+  const InputPort& get_voltage_input_port() const { return *v_; }
+  const InputPort& get_joint_velocity_input_port() const { return *qdot_; }
+  const InputPort& get_disturbance_input_port() const { return *w_A_; }
+  const OutputPort& get_torque_output_port() const { return get_output_port(0); }
+  const OutputPort& get_current_output_port() const { return get_output_port(1); }
+
+  /// The armature currents i in `context` (this block's context, e.g. from
+  /// Diagram::GetSubsystemContext).
+  Eigen::Map<const Eigen::VectorXd> get_current(const Context& context) const;
+  /// Sets the armature currents i in `context` (this block's context, e.g. from
+  /// Diagram::GetMutableSubsystemContext); `current` has num_joints() finite entries.
+  void SetCurrent(Context* context, const Eigen::Ref<const Eigen::VectorXd>& current) const;
+
+ private:
+  void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override;
+  void CheckCurrent(const char* what, const Eigen::Ref<const Eigen::VectorXd>& current) const;
+
+  DcMotorParameters parameters_;
+  MotorVector default_current_;
+  const InputPort* v_ = nullptr;
+  const InputPort* qdot_ = nullptr;
+  const InputPort* w_A_ = nullptr;
+};
+
+}  // namespace rled::actuators
