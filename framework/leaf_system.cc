@@ -1,4 +1,5 @@
 #include "rled/framework/leaf_system.h"
+#include "rled/framework/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,18 +8,6 @@
 #include <stdexcept>
 
 namespace rled {
-namespace {
-
-// Shortest exact form: 1e-07 stays 1e-07 (std::to_string would print 0.000000).
-std::string FormatNumber(double value) {
-  std::ostringstream s;
-  s.precision(17);
-  s << value;
-  return s.str();
-}
-
-}  // namespace
-
 LeafSystem::LeafSystem(std::string name) : System(std::move(name)) {}
 
 const InputPort& LeafSystem::DeclareInputPort(std::string name, int size) {

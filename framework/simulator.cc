@@ -1,4 +1,5 @@
 #include "rled/framework/simulator.h"
+#include "rled/framework/number_format.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,13 +13,6 @@
 
 namespace rled {
 namespace {
-
-std::string FormatTime(double t) {
-  std::ostringstream s;
-  s.precision(17);
-  s << t;
-  return s.str();
-}
 
 // Two times closer than this are the same stop: integrating across a gap of a few
 // ulps would only produce a degenerate step.
@@ -74,7 +68,7 @@ void Simulator::Initialize() {
   discrete_updates_ = 0;
   start_time_ = context_->get_time();
   if (!std::isfinite(start_time_)) {
-    throw std::invalid_argument("Simulator::Initialize: the context's time is " + FormatTime(start_time_));
+    throw std::invalid_argument("Simulator::Initialize: the context's time is " + FormatNumber(start_time_));
   }
   discrete_scratch_.resize(system_.num_discrete_states());
   integrator_->Initialize(system_, context_.get());
@@ -89,7 +83,7 @@ void Simulator::CheckFinite(const char* when) const {
     if (!std::isfinite(xc[i])) {
       throw SimulationError(system_.DescribeContinuousState(static_cast<int>(i)) + " is " +
                                 (std::isnan(xc[i]) ? "NaN" : "infinite") + " " + when + ", t = " +
-                                FormatTime(context_->get_time()) + " s",
+                                FormatNumber(context_->get_time()) + " s",
                             context_->get_time(), system_.GetPath());
     }
   }
@@ -98,7 +92,7 @@ void Simulator::CheckFinite(const char* when) const {
     if (!std::isfinite(xd[i])) {
       throw SimulationError("discrete state " + std::to_string(i) + " of '" + system_.GetPath() + "' is " +
                                 (std::isnan(xd[i]) ? "NaN" : "infinite") + " " + when + ", t = " +
-                                FormatTime(context_->get_time()) + " s",
+                                FormatNumber(context_->get_time()) + " s",
                             context_->get_time(), system_.GetPath());
     }
   }
@@ -126,8 +120,8 @@ void Simulator::AdvanceTo(double t_final) {
   WallClock clock(&wall_time_s_);
   Context& context = *context_;
   if (!(t_final >= context.get_time())) {
-    throw std::invalid_argument("Simulator::AdvanceTo(" + FormatTime(t_final) + "): the time is already " +
-                                FormatTime(context.get_time()) + " s");
+    throw std::invalid_argument("Simulator::AdvanceTo(" + FormatNumber(t_final) + "): the time is already " +
+                                FormatNumber(context.get_time()) + " s");
   }
   while (context.get_time() < t_final) {
     const double t = context.get_time();

@@ -1,4 +1,5 @@
 #include "rled/framework/integrators/integrator.h"
+#include "rled/framework/number_format.h"
 
 #include <cmath>
 #include <sstream>
@@ -10,17 +11,6 @@
 #include "rled/framework/system.h"
 
 namespace rled {
-namespace {
-
-std::string FormatTime(double t) {
-  std::ostringstream s;
-  s.precision(17);
-  s << t;
-  return s.str();
-}
-
-}  // namespace
-
 Integrator::~Integrator() = default;
 
 void Integrator::Initialize(const System& system, Context* context) {
@@ -40,8 +30,8 @@ void Integrator::Initialize(const System& system, Context* context) {
 void Integrator::Step(double t_stop) {
   if (system_ == nullptr) throw std::logic_error("Integrator '" + name() + "': Step() before Initialize()");
   if (!(t_stop > context_->get_time())) {
-    throw std::invalid_argument("Integrator '" + name() + "': Step(" + FormatTime(t_stop) +
-                                ") does not lie after the current time " + FormatTime(context_->get_time()));
+    throw std::invalid_argument("Integrator '" + name() + "': Step(" + FormatNumber(t_stop) +
+                                ") does not lie after the current time " + FormatNumber(context_->get_time()));
   }
   DoStep(t_stop);
 }
@@ -69,7 +59,7 @@ void Integrator::EvalDerivatives(double t, const Eigen::Ref<const Eigen::VectorX
 std::string Integrator::DescribeNonFiniteDerivative(const NonFiniteDerivative& bad) const {
   if (bad.index < 0) return "no non-finite derivative";
   return "the time derivative of " + system_->DescribeContinuousState(bad.index) + " is " +
-         (std::isnan(bad.value) ? "NaN" : "infinite") + " at t = " + FormatTime(bad.t) + " s (integrator '" +
+         (std::isnan(bad.value) ? "NaN" : "infinite") + " at t = " + FormatNumber(bad.t) + " s (integrator '" +
          name() + "')";
 }
 

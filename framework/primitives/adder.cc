@@ -6,29 +6,28 @@
 
 namespace rled {
 
-namespace pi = primitives_internal;
 
 Adder::Adder(std::string name, int num_inputs, int size) : LeafSystem(std::move(name)) {
-  pi::CheckSize("Adder", get_name(), "num_inputs", num_inputs);
+  CheckSize("Adder", get_name(), "num_inputs", num_inputs);
   signs_.assign(static_cast<std::size_t>(num_inputs), 1.0);
   Declare(size);
 }
 
 Adder::Adder(std::string name, std::vector<double> signs, int size)
     : LeafSystem(std::move(name)), signs_(std::move(signs)) {
-  pi::CheckSize("Adder", get_name(), "number of signs", static_cast<long>(signs_.size()));
+  CheckSize("Adder", get_name(), "number of signs", static_cast<long>(signs_.size()));
   for (std::size_t i = 0; i < signs_.size(); ++i)
     if (signs_[i] != 1.0 && signs_[i] != -1.0)
-      pi::ThrowInvalid("Adder", get_name(),
-                       "signs[" + std::to_string(i) + "] = " + pi::FormatDouble(signs_[i]) + " is neither +1 nor -1");
+      ThrowInvalidArgument("Adder", get_name(),
+                       "signs[" + std::to_string(i) + "] = " + FormatNumber(signs_[i]) + " is neither +1 nor -1");
   Declare(size);
 }
 
 Adder::Adder(std::string name, std::string_view signs, int size) : LeafSystem(std::move(name)) {
-  pi::CheckSize("Adder", get_name(), "number of signs", static_cast<long>(signs.size()));
+  CheckSize("Adder", get_name(), "number of signs", static_cast<long>(signs.size()));
   for (std::size_t i = 0; i < signs.size(); ++i) {
     if (signs[i] != '+' && signs[i] != '-')
-      pi::ThrowInvalid("Adder", get_name(),
+      ThrowInvalidArgument("Adder", get_name(),
                        "sign string \"" + std::string(signs) + "\" has '" + std::string(1, signs[i]) +
                            "' at position " + std::to_string(i) + "; use only '+' and '-'");
     signs_.push_back(signs[i] == '+' ? 1.0 : -1.0);
@@ -37,7 +36,7 @@ Adder::Adder(std::string name, std::string_view signs, int size) : LeafSystem(st
 }
 
 void Adder::Declare(int size) {
-  pi::CheckSize("Adder", get_name(), "size", size);
+  CheckSize("Adder", get_name(), "size", size);
   inputs_.reserve(signs_.size());
   for (std::size_t i = 0; i < signs_.size(); ++i)
     inputs_.push_back(&DeclareInputPort("u" + std::to_string(i), size));

@@ -6,15 +6,14 @@
 
 namespace rled {
 
-namespace pi = primitives_internal;
 
 namespace {
 
 // Runs before any port is declared, so that a bad value never reaches the framework.
 Eigen::VectorXd CheckedValue(const std::string& name, Eigen::VectorXd value) {
-  pi::CheckSize("ConstantSource", name, "value size", value.size());
+  CheckSize("ConstantSource", name, "value size", value.size());
   for (Eigen::Index i = 0; i < value.size(); ++i)
-    pi::CheckFinite("ConstantSource", name, "value[" + std::to_string(i) + "]", value[i]);
+    CheckFinite("ConstantSource", name, "value[" + std::to_string(i) + "]", value[i]);
   return value;
 }
 
@@ -26,7 +25,7 @@ ConstantSource::ConstantSource(std::string name, Eigen::VectorXd value) : LeafSy
 }
 
 ConstantSource::ConstantSource(std::string name, double value, int size) : LeafSystem(std::move(name)) {
-  pi::CheckSize("ConstantSource", get_name(), "size", size);
+  CheckSize("ConstantSource", get_name(), "size", size);
   value_ = CheckedValue(get_name(), Eigen::VectorXd::Constant(size, value));
   DeclareY();
 }

@@ -7,11 +7,10 @@
 
 namespace rled {
 
-namespace pi = primitives_internal;
 
 Gain::Gain(std::string name, double k, int size) : LeafSystem(std::move(name)), is_scalar_(true), k_(k) {
-  pi::CheckSize("Gain", get_name(), "size", size);
-  pi::CheckFinite("Gain", get_name(), "gain k", k);
+  CheckSize("Gain", get_name(), "size", size);
+  CheckFinite("Gain", get_name(), "gain k", k);
   u_ = &DeclareInputPort("u", size);
   // Scalar and matrix gains get different calc functions, so that evaluating one is
   // straight-line code with no branch on the kind of gain. Each is a lambda that
@@ -26,11 +25,11 @@ Gain::Gain(std::string name, double k, int size) : LeafSystem(std::move(name)), 
 }
 
 Gain::Gain(std::string name, Eigen::MatrixXd K) : LeafSystem(std::move(name)), is_scalar_(false), K_(std::move(K)) {
-  pi::CheckSize("Gain", get_name(), "K.rows()", K_.rows());
-  pi::CheckSize("Gain", get_name(), "K.cols()", K_.cols());
+  CheckSize("Gain", get_name(), "K.rows()", K_.rows());
+  CheckSize("Gain", get_name(), "K.cols()", K_.cols());
   for (Eigen::Index j = 0; j < K_.cols(); ++j)
     for (Eigen::Index i = 0; i < K_.rows(); ++i)
-      pi::CheckFinite("Gain", get_name(), "K(" + std::to_string(i) + "," + std::to_string(j) + ")", K_(i, j));
+      CheckFinite("Gain", get_name(), "K(" + std::to_string(i) + "," + std::to_string(j) + ")", K_(i, j));
   u_ = &DeclareInputPort("u", static_cast<int>(K_.cols()));
   // noalias: y and u are different buffers; without it Eigen would evaluate the product
   // into a temporary (an allocation). Up to 8 x 8 (a robot arm's joints) a coefficient-

@@ -7,7 +7,6 @@
 
 namespace rled {
 
-namespace pi = primitives_internal;
 
 Saturation::Saturation(std::string name, Eigen::VectorXd lower, Eigen::VectorXd upper)
     : LeafSystem(std::move(name)), lower_(std::move(lower)), upper_(std::move(upper)) {
@@ -15,26 +14,26 @@ Saturation::Saturation(std::string name, Eigen::VectorXd lower, Eigen::VectorXd 
 }
 
 Saturation::Saturation(std::string name, double lower, double upper, int size) : LeafSystem(std::move(name)) {
-  pi::CheckSize("Saturation", get_name(), "size", size);
+  CheckSize("Saturation", get_name(), "size", size);
   lower_ = Eigen::VectorXd::Constant(size, lower);
   upper_ = Eigen::VectorXd::Constant(size, upper);
   Declare();
 }
 
 void Saturation::Declare() {
-  pi::CheckSize("Saturation", get_name(), "lower size", lower_.size());
+  CheckSize("Saturation", get_name(), "lower size", lower_.size());
   if (lower_.size() != upper_.size())
-    pi::ThrowInvalid("Saturation", get_name(),
+    ThrowInvalidArgument("Saturation", get_name(),
                      "lower has size " + std::to_string(lower_.size()) + " but upper has size " +
                          std::to_string(upper_.size()));
   for (Eigen::Index i = 0; i < lower_.size(); ++i) {
     const std::string index = "[" + std::to_string(i) + "]";
-    if (std::isnan(lower_[i])) pi::ThrowInvalid("Saturation", get_name(), "lower" + index + " is NaN");
-    if (std::isnan(upper_[i])) pi::ThrowInvalid("Saturation", get_name(), "upper" + index + " is NaN");
+    if (std::isnan(lower_[i])) ThrowInvalidArgument("Saturation", get_name(), "lower" + index + " is NaN");
+    if (std::isnan(upper_[i])) ThrowInvalidArgument("Saturation", get_name(), "upper" + index + " is NaN");
     if (lower_[i] > upper_[i])
-      pi::ThrowInvalid("Saturation", get_name(),
-                       "lower" + index + " = " + pi::FormatDouble(lower_[i]) + " > upper" + index + " = " +
-                           pi::FormatDouble(upper_[i]));
+      ThrowInvalidArgument("Saturation", get_name(),
+                       "lower" + index + " = " + FormatNumber(lower_[i]) + " > upper" + index + " = " +
+                           FormatNumber(upper_[i]));
   }
   const int size = static_cast<int>(lower_.size());
   u_ = &DeclareInputPort("u", size);

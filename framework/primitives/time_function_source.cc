@@ -6,12 +6,11 @@
 
 namespace rled {
 
-namespace pi = primitives_internal;
 
 TimeFunctionSource::TimeFunctionSource(std::string name, int size, Function f)
     : LeafSystem(std::move(name)), f_(std::move(f)) {
-  pi::CheckSize("TimeFunctionSource", get_name(), "size", size);
-  if (!f_) pi::ThrowInvalid("TimeFunctionSource", get_name(), "the function is empty");
+  CheckSize("TimeFunctionSource", get_name(), "size", size);
+  if (!f_) ThrowInvalidArgument("TimeFunctionSource", get_name(), "the function is empty");
   // A lambda capturing only `this`, inlined into std::function's invoker (see gain.cc).
   DeclareOutputPort("y", size, [this](const Context& context, Eigen::Ref<Eigen::VectorXd> y) {
     f_(context.get_time(), y);

@@ -8,7 +8,6 @@
 
 namespace rled {
 
-namespace pi = primitives_internal;
 
 namespace {
 
@@ -25,7 +24,7 @@ VectorLog InitialLog(const std::string& block, int size, std::vector<std::string
   try {
     return VectorLog(size, std::move(column_names));
   } catch (const std::invalid_argument& e) {
-    pi::ThrowInvalid("VectorLogger", block, e.what());
+    ThrowInvalidArgument("VectorLogger", block, e.what());
   }
 }
 
@@ -33,10 +32,10 @@ VectorLog InitialLog(const std::string& block, int size, std::vector<std::string
 
 VectorLogger::VectorLogger(std::string name, int size, double period, std::vector<std::string> column_names)
     : LeafSystem(std::move(name)), period_(period) {
-  pi::CheckSize("VectorLogger", get_name(), "size", size);
-  pi::CheckFinite("VectorLogger", get_name(), "period", period);
+  CheckSize("VectorLogger", get_name(), "size", size);
+  CheckFinite("VectorLogger", get_name(), "period", period);
   if (period < 0)
-    pi::ThrowInvalid("VectorLogger", get_name(), "period = " + pi::FormatDouble(period) + " must be >= 0");
+    ThrowInvalidArgument("VectorLogger", get_name(), "period = " + FormatNumber(period) + " must be >= 0");
   u_ = &DeclareInputPort("u", size);
   record_ = DeclareRecord(InitialLog(get_name(), size, std::move(column_names)));
   if (period > 0) {
@@ -67,7 +66,7 @@ const Context& VectorLogger::FindContext(const Diagram& diagram, const Context& 
   const System* ancestor = get_parent();
   while (ancestor != nullptr && ancestor != &diagram) ancestor = ancestor->get_parent();
   if (ancestor == nullptr)
-    pi::ThrowInvalid("VectorLogger", get_name(),
+    ThrowInvalidArgument("VectorLogger", get_name(),
                      "FindLog: '" + GetPath() + "' is not inside diagram '" + diagram.GetPath() + "'");
   return DescendTo(*this, diagram, diagram_context);
 }

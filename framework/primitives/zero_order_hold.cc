@@ -6,29 +6,28 @@
 
 namespace rled {
 
-namespace pi = primitives_internal;
 
 ZeroOrderHold::ZeroOrderHold(std::string name, double period, int size, double offset)
     : LeafSystem(std::move(name)), period_(period), offset_(offset) {
-  pi::CheckSize("ZeroOrderHold", get_name(), "size", size);
+  CheckSize("ZeroOrderHold", get_name(), "size", size);
   Declare(Eigen::VectorXd::Zero(size));
 }
 
 ZeroOrderHold::ZeroOrderHold(std::string name, double period, Eigen::VectorXd initial_value, double offset)
     : LeafSystem(std::move(name)), period_(period), offset_(offset) {
-  pi::CheckSize("ZeroOrderHold", get_name(), "initial value size", initial_value.size());
+  CheckSize("ZeroOrderHold", get_name(), "initial value size", initial_value.size());
   for (Eigen::Index i = 0; i < initial_value.size(); ++i)
-    pi::CheckFinite("ZeroOrderHold", get_name(), "initial value[" + std::to_string(i) + "]", initial_value[i]);
+    CheckFinite("ZeroOrderHold", get_name(), "initial value[" + std::to_string(i) + "]", initial_value[i]);
   Declare(initial_value);
 }
 
 void ZeroOrderHold::Declare(const Eigen::VectorXd& initial_value) {
-  pi::CheckFinite("ZeroOrderHold", get_name(), "period", period_);
+  CheckFinite("ZeroOrderHold", get_name(), "period", period_);
   if (period_ <= 0)
-    pi::ThrowInvalid("ZeroOrderHold", get_name(), "period = " + pi::FormatDouble(period_) + " must be > 0");
-  pi::CheckFinite("ZeroOrderHold", get_name(), "offset", offset_);
+    ThrowInvalidArgument("ZeroOrderHold", get_name(), "period = " + FormatNumber(period_) + " must be > 0");
+  CheckFinite("ZeroOrderHold", get_name(), "offset", offset_);
   if (offset_ < 0)
-    pi::ThrowInvalid("ZeroOrderHold", get_name(), "offset = " + pi::FormatDouble(offset_) + " must be >= 0");
+    ThrowInvalidArgument("ZeroOrderHold", get_name(), "offset = " + FormatNumber(offset_) + " must be >= 0");
   const int size = static_cast<int>(initial_value.size());
   u_ = &DeclareInputPort("u", size);
   // Lambdas capturing only `this`, inlined into std::function's invoker (see gain.cc).
@@ -50,7 +49,7 @@ Eigen::Map<const Eigen::VectorXd> ZeroOrderHold::GetHeldValue(const Context& con
 void ZeroOrderHold::SetHeldValue(Context* context, const Eigen::Ref<const Eigen::VectorXd>& value) const {
   ValidateContext(*context);
   if (value.size() != u_->size())
-    pi::ThrowInvalid("ZeroOrderHold", get_name(),
+    ThrowInvalidArgument("ZeroOrderHold", get_name(),
                      "SetHeldValue: value has size " + std::to_string(value.size()) + " but the block holds " +
                          std::to_string(u_->size()));
   context->SetDiscreteState(value);

@@ -1,4 +1,5 @@
 #include "rled/systems/actuators/dc_motor_parameters.h"
+#include "rled/framework/number_format.h"
 
 #include <charconv>
 #include <cmath>
@@ -7,14 +8,6 @@
 
 namespace rled::actuators {
 namespace {
-
-// Shortest text that reads back to the same double, so that an error shows the exact
-// offending value ("0.0015", "nan", "-inf"), not a 6-digit rounding of it.
-std::string FormatDouble(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 struct Field {
   const char* name;
@@ -58,7 +51,7 @@ void ValidateDcMotorParameters(const DcMotorParameters& parameters, std::string_
       const double value = (parameters.*field.member)[j];
       if (!(std::isfinite(value) && value > 0.0))
         throw std::invalid_argument(prefix + ": joint " + std::to_string(j + 1) + " (index " + std::to_string(j) +
-                                    "): " + field.name + " = " + FormatDouble(value) + " " + field.unit +
+                                    "): " + field.name + " = " + FormatNumber(value) + " " + field.unit +
                                     " must be positive and finite");
     }
   }

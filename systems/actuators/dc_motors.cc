@@ -1,4 +1,5 @@
 #include "rled/systems/actuators/dc_motors.h"
+#include "rled/framework/number_format.h"
 
 #include <charconv>
 #include <cmath>
@@ -8,16 +9,6 @@
 #include <vector>
 
 namespace rled::actuators {
-namespace {
-
-std::string FormatDouble(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
-}  // namespace
-
 DcMotors::DcMotors(std::string name, DcMotorParameters parameters)
     // i(0) = 0 (MODEL.md §4). A VectorXd, not a MotorVector: the size is not validated yet.
     : DcMotors(std::move(name), parameters, Eigen::VectorXd::Zero(parameters.R.size())) {}
@@ -69,7 +60,7 @@ void DcMotors::CheckCurrent(const char* what, const Eigen::Ref<const Eigen::Vect
   for (Eigen::Index j = 0; j < current.size(); ++j)
     if (!std::isfinite(current[j]))
       throw std::invalid_argument(prefix + what + ": joint " + std::to_string(j + 1) + " (index " + std::to_string(j) +
-                                  ") = " + FormatDouble(current[j]) + " A is not finite");
+                                  ") = " + FormatNumber(current[j]) + " A is not finite");
 }
 
 void DcMotors::DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const {

@@ -5,11 +5,10 @@
 #include <random>
 #include <utility>
 
-#include "rled/systems/disturbances/disturbance_checks.h"
+#include "rled/framework/argument_checks.h"
 
 namespace rled::disturbances {
 
-namespace di = disturbances_internal;
 
 namespace {
 
@@ -25,18 +24,18 @@ BandLimitedNoiseSource::BandLimitedNoiseSource(std::string name, BandLimitedNois
     : LeafSystem(std::move(name)), options_(std::move(options)) {
   const char* cls = "BandLimitedNoiseSource";
   const BandLimitedNoiseOptions& o = options_;
-  di::CheckSize(cls, get_name(), "rms.size()", o.rms.size());
+  CheckSize(cls, get_name(), "rms.size()", o.rms.size());
   for (Eigen::Index k = 0; k < o.rms.size(); ++k)
     if (!(std::isfinite(o.rms[k]) && o.rms[k] >= 0.0))
-      di::ThrowInvalid(cls, get_name(),
-                       "rms[" + std::to_string(k) + "] = " + di::FormatDouble(o.rms[k]) + " must be >= 0 and finite");
-  di::CheckFinite(cls, get_name(), "f_min_hz", o.f_min_hz);
-  di::CheckFinite(cls, get_name(), "f_max_hz", o.f_max_hz);
+      ThrowInvalidArgument(cls, get_name(),
+                       "rms[" + std::to_string(k) + "] = " + FormatNumber(o.rms[k]) + " must be >= 0 and finite");
+  CheckFinite(cls, get_name(), "f_min_hz", o.f_min_hz);
+  CheckFinite(cls, get_name(), "f_max_hz", o.f_max_hz);
   if (!(o.f_min_hz >= 0.0 && o.f_min_hz < o.f_max_hz))
-    di::ThrowInvalid(cls, get_name(),
-                     "the band must satisfy 0 <= f_min_hz < f_max_hz; got f_min_hz = " + di::FormatDouble(o.f_min_hz) +
-                         ", f_max_hz = " + di::FormatDouble(o.f_max_hz));
-  di::CheckSize(cls, get_name(), "num_components", o.num_components);
+    ThrowInvalidArgument(cls, get_name(),
+                     "the band must satisfy 0 <= f_min_hz < f_max_hz; got f_min_hz = " + FormatNumber(o.f_min_hz) +
+                         ", f_max_hz = " + FormatNumber(o.f_max_hz));
+  CheckSize(cls, get_name(), "num_components", o.num_components);
 
   const int n = size();
   const int N = o.num_components;

@@ -4,24 +4,23 @@
 #include <stdexcept>
 #include <utility>
 
-#include "rled/systems/disturbances/disturbance_checks.h"
+#include "rled/framework/argument_checks.h"
 
 namespace rled::disturbances {
 
-namespace di = disturbances_internal;
 
 SinusoidSource::SinusoidSource(std::string name, Eigen::VectorXd amplitude, double omega, Eigen::VectorXd phase)
     : LeafSystem(std::move(name)), amplitude_(std::move(amplitude)), omega_(omega), phase_(std::move(phase)) {
   const char* cls = "SinusoidSource";
-  di::CheckSize(cls, get_name(), "amplitude.size()", amplitude_.size());
-  di::CheckAllFinite(cls, get_name(), "amplitude", amplitude_);
-  di::CheckFinite(cls, get_name(), "omega", omega_);
+  CheckSize(cls, get_name(), "amplitude.size()", amplitude_.size());
+  CheckAllFinite(cls, get_name(), "amplitude", amplitude_);
+  CheckFinite(cls, get_name(), "omega", omega_);
   if (phase_.size() == 0) phase_ = Eigen::VectorXd::Zero(amplitude_.size());
   if (phase_.size() != amplitude_.size())
-    di::ThrowInvalid(cls, get_name(),
+    ThrowInvalidArgument(cls, get_name(),
                      "phase has " + std::to_string(phase_.size()) + " entries but amplitude has " +
                          std::to_string(amplitude_.size()) + " (or leave phase empty for 0)");
-  di::CheckAllFinite(cls, get_name(), "phase", phase_);
+  CheckAllFinite(cls, get_name(), "phase", phase_);
 
   const int n = size();
   // Time only, no inputs: both outputs are sources and never part of an algebraic loop.
@@ -39,13 +38,13 @@ SinusoidSource::SinusoidSource(std::string name, Eigen::VectorXd amplitude, doub
 
 std::unique_ptr<SinusoidSource> PaperArmDisturbance(std::string name, int num_joints) {
   // MODEL.md §4 [paper]: w_R = [1 1 1 1 1 1]ᵀ sin(10 t) N·m.
-  di::CheckSize("PaperArmDisturbance", name, "num_joints", num_joints);
+  CheckSize("PaperArmDisturbance", name, "num_joints", num_joints);
   return std::make_unique<SinusoidSource>(std::move(name), Eigen::VectorXd::Ones(num_joints), 10.0);
 }
 
 std::unique_ptr<SinusoidSource> PaperMotorDisturbance(std::string name, int num_joints) {
   // MODEL.md §4 [paper]: w_A = [1 1 1 1 1 1]ᵀ sin(5 t) V.
-  di::CheckSize("PaperMotorDisturbance", name, "num_joints", num_joints);
+  CheckSize("PaperMotorDisturbance", name, "num_joints", num_joints);
   return std::make_unique<SinusoidSource>(std::move(name), Eigen::VectorXd::Ones(num_joints), 5.0);
 }
 
