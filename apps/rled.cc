@@ -6,11 +6,15 @@
 #include <CLI/CLI.hpp>
 
 #include "rled/apps/demo_command.h"
+#include "rled/apps/diagram_command.h"
+#include "rled/apps/simulate_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"rled: simulation and control of rigid-link electrically-driven arms"};
   app.require_subcommand(1);
   rled::apps::AddDemoCommand(app);
+  rled::apps::AddSimulateCommand(app);
+  rled::apps::AddDiagramCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,20 @@
-# rled::diagrams — wired diagrams: the pendulum demo now; the paper's RLED + ASMC
-# reference diagram and its scenarios come next.
+# rled::diagrams — wired diagrams: the pendulum demo, and the paper's RLED + ASMC
+# reference diagram (MODEL.md §4, the paper's Fig. 6) with its scenarios.
+find_package(yaml-cpp REQUIRED CONFIG)
+
+set(RLED_DIAGRAMS_LIBS rled::framework rled::manipulator rled::manipulator_blocks rled::actuators
+    rled::disturbances rled::trajectories)
+# The controller (systems/controllers) is written concurrently; link it once it exists.
+if(TARGET rled::controllers)
+  list(APPEND RLED_DIAGRAMS_LIBS rled::controllers)
+endif()
+
 rled_add_library(diagrams
-  SOURCES pendulum_demo.cc
-  PUBLIC_LIBS rled::framework)
+  SOURCES
+    pendulum_demo.cc
+    scenario.cc
+    scenario_yaml.cc
+    reference_diagram.cc
+    scenario_run.cc
+  PUBLIC_LIBS ${RLED_DIAGRAMS_LIBS}
+  PRIVATE_LIBS yaml-cpp)

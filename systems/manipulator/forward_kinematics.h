@@ -18,7 +18,39 @@ void ForwardKinematicsUnchecked(Workspace<S>& ws) {
   // The trig first, in its own loop: it does not depend on the chain of products below,
   // so the processor overlaps it instead of waiting on each frame.
   std::array<S, kMaxJoints> sines, cosines;
-  for (int i = 0; i < ws.n; ++i) SinCos(ws.q[i], sines[static_cast<size_t>(i)], cosines[static_cast<size_t>(i)]);
+  SinCosArray(ws.q.data(), ws.n, sines.data(), cosines.data());
+  if (ws.z_axis_form) {
+    // The closed-form DH product of ToolFrameUnchecked, storing every frame.
+    const JointConstantsOf<S>& first = ws.joint[0];
+    Vector3<S> x = first.placement.R.col(0), y = first.placement.R.col(1), z = first.placement.R.col(2);
+    Vector3<S> p = first.placement.p;
+    for (int i = 0; i < ws.n; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      const JointConstantsOf<S>& joint = ws.joint[k];
+      const S& c = cosines[k];
+      const S& s = sines[k];
+      Placement<S>& frame = ws.joint_frames[k];
+      frame.R.col(0) = c * x + s * y;
+      frame.R.col(1) = c * y - s * x;
+      frame.R.col(2) = z;
+      frame.p = p;
+      ws.axis[k] = z;
+      const Vector3<S>& l = joint.link_in_joint.p;
+      p += l.x() * frame.R.col(0) + l.y() * frame.R.col(1) + l.z() * z;
+      const S& ca = joint.link_rotation.cos;
+      const S& sa = joint.link_rotation.sin;
+      Placement<S>& link = ws.link_frames[k];
+      link.R.col(0) = frame.R.col(0);
+      link.R.col(1) = ca * frame.R.col(1) + sa * z;
+      link.R.col(2) = ca * z - sa * frame.R.col(1);
+      link.p = p;
+      x = link.R.col(0);
+      y = link.R.col(1);
+      z = link.R.col(2);
+    }
+    ws.tool_frame = ws.joint_frames[static_cast<size_t>(ws.n - 1)] * ws.tool_in_last_joint;
+    return;
+  }
   Placement<S> before_rotation;
   for (int i = 0; i < ws.n; ++i) {
     const size_t k = static_cast<size_t>(i);
@@ -53,6 +85,68 @@ void ForwardKinematicsUnchecked(Workspace<S>& ws) {
   ws.tool_frame = ws.joint_frames[static_cast<size_t>(ws.n - 1)] * ws.tool_in_last_joint;
 }
 
+/// The tool frame only, into ws.tool_frame; ws.q must hold q. Nothing else is stored.
+template <class S>
+void ToolFrameUnchecked(Workspace<S>& ws) {
+  const int n = ws.n;
+  std::array<S, kMaxJoints> sines, cosines;
+  SinCosArray(ws.q.data(), n, sines.data(), cosines.data());
+  Placement<S> joint_frame;  // joint frame i, rotated by q_i
+  if (ws.z_axis_form) {
+    // Per joint, with the previous link frame's columns x, y, z and origin p:
+    //   joint frame  x' = c x + s y,  u = c y − s x,  z unchanged       (Rz(q))
+    //   link frame   p += l_x x' + l_y u + l_z z,  y' = cα u + sα z,  z' = cα z − sα u  (Rx(α))
+    // which is the product T = Rz(q) Tz(d) Tx(a) Rx(α) of a DH row in closed form.
+    const JointConstantsOf<S>& first = ws.joint[0];
+    Vector3<S> x = first.placement.R.col(0), y = first.placement.R.col(1), z = first.placement.R.col(2);
+    Vector3<S> p = first.placement.p;
+    for (int i = 0; i + 1 < n; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      const JointConstantsOf<S>& joint = ws.joint[k];
+      const S& c = cosines[k];
+      const S& s = sines[k];
+      const Vector3<S> x1 = c * x + s * y;
+      const Vector3<S> u = c * y - s * x;
+      const Vector3<S>& l = joint.link_in_joint.p;
+      p += l.x() * x1 + l.y() * u + l.z() * z;
+      const S& ca = joint.link_rotation.cos;
+      const S& sa = joint.link_rotation.sin;
+      y = ca * u + sa * z;
+      z = ca * z - sa * u;
+      x = x1;
+    }
+    const size_t last = static_cast<size_t>(n - 1);
+    joint_frame.R.col(0) = cosines[last] * x + sines[last] * y;
+    joint_frame.R.col(1) = cosines[last] * y - sines[last] * x;
+    joint_frame.R.col(2) = z;
+    joint_frame.p = p;
+  } else {
+    Placement<S> link_frame, before_rotation;
+    for (int i = 0; i < n; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      const JointConstantsOf<S>& joint = ws.joint[k];
+      if (i == 0) {
+        before_rotation = joint.placement;
+      } else if (joint.placement_is_identity) {
+        before_rotation = link_frame;
+      } else {
+        ComposeFixed(link_frame, joint.placement_rotation, joint.placement.p, before_rotation);
+      }
+      RightMultiplyByJointRotation(before_rotation.R, joint.axis_kind, joint.axis, cosines[k], sines[k],
+                                   joint_frame.R);
+      joint_frame.p = before_rotation.p;
+      if (i + 1 < n) {
+        if (joint.link_is_identity) {
+          link_frame = joint_frame;
+        } else {
+          ComposeFixed(joint_frame, joint.link_rotation, joint.link_in_joint.p, link_frame);
+        }
+      }
+    }
+  }
+  ComposeFixed(joint_frame, ws.tool_rotation, ws.tool_in_last_joint.p, ws.tool_frame);
+}
+
 template <class S, class Derived>
 void LoadJointVector(const Chain& chain, const Eigen::MatrixBase<Derived>& x, JointVector<S>& out,
                      const char* argument, const char* algorithm) {
@@ -74,7 +168,20 @@ void ForwardKinematics(const Chain& chain, Workspace<S>& ws, const Eigen::Matrix
   internal::ForwardKinematicsUnchecked(ws);
 }
 
-/// The tool pose in the base frame at q (runs ForwardKinematics).
+/// The tool frame only (base frame) at q, into ws.tool_frame; returns it. Stores no other
+/// frame (ws.joint_frames, ws.link_frames and ws.axis are left as they were): the call to
+/// use when only the tool pose is wanted, e.g. against KDL's ChainFkSolverPos::JntToCart.
+/// A chain of standard DH form (Workspace::z_axis_form) runs the closed-form DH product.
+/// Same checks as ForwardKinematics.
+template <class S, class Derived>
+const Placement<S>& ToolFrame(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Derived>& q) {
+  internal::CheckWorkspace(chain, ws, "ToolFrame");
+  internal::LoadJointVector(chain, q, ws.q, "q", "ToolFrame");
+  internal::ToolFrameUnchecked(ws);
+  return ws.tool_frame;
+}
+
+/// The tool pose in the base frame at q (runs ForwardKinematics, so every frame is filled).
 template <class S, class Derived>
 Eigen::Transform<S, 3, Eigen::Isometry> ToolPose(const Chain& chain, Workspace<S>& ws,
                                                  const Eigen::MatrixBase<Derived>& q) {

@@ -65,6 +65,16 @@ struct Workspace {
       j.viscous_friction = S(c.viscous_friction);
     }
     tool_in_last_joint = chain_in.tool_in_last_joint().cast<S>();
+    const FixedRotation tool_kind = FixedRotation::Classify(chain_in.tool_in_last_joint().R);
+    tool_rotation = {tool_kind.kind, S(tool_kind.cos), S(tool_kind.sin), tool_in_last_joint.R};
+    // The z-axis form (see z_axis_form): the first joint may have any placement.
+    z_axis_form = true;
+    for (int i = 0; i < n; ++i) {
+      const JointConstants& c = chain_in.constants(i);
+      const bool link_ok = c.link_rotation.kind == FixedRotationKind::kIdentity ||
+                           c.link_rotation.kind == FixedRotationKind::kAboutX;
+      z_axis_form = z_axis_form && c.axis_kind == AxisKind::kZ && link_ok && (i == 0 || c.placement_is_identity);
+    }
     gravity = chain_in.gravity().cast<S>();
     q = v = a = tau = gravity_torques = joint_acceleration = JointVector<S>::Zero(n);
     mass_matrix = coriolis_matrix = cholesky_factor = JointMatrix<S>::Zero(n, n);
@@ -83,6 +93,12 @@ struct Workspace {
   int n;
   std::array<JointConstantsOf<S>, kMaxJoints> joint;
   Placement<S> tool_in_last_joint;
+  FixedRotationOf<S> tool_rotation;  ///< tool_in_last_joint.R, classified
+  /// Every joint turns about its frame's z, every link frame is the rotated joint frame
+  /// turned about x (or not turned) and moved, and every joint but the first has the
+  /// identity placement: the form of a standard DH chain, T(i−1, i) = Rz(q) · (p, Rx(α)).
+  /// ToolFrame then runs a closed-form product per joint.
+  bool z_axis_form = false;
   Vector3<S> gravity;
 
   /// The last inputs, copied by the algorithms after their checks.

@@ -25,6 +25,7 @@
 #include "rled/systems/manipulator/forward_dynamics.h"
 #include "rled/systems/manipulator/inverse_kinematics.h"
 #include "rled/systems/manipulator/jacobian_derivatives.h"
+#include "rled/systems/manipulator/numeric_inverse_kinematics.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/rnea.h"
 
@@ -57,6 +58,7 @@ struct States {
   std::vector<Eigen::Isometry3d> poses;
   std::vector<KDL::Frame> kdl_poses;
   std::vector<KDL::JntArray> kdl_ik_start;  // q perturbed by 0.1 rad: a warm start
+  std::vector<JointVectord> ik_start;        // the same warm start for rled
   States() {
     std::mt19937 rng(2024);
     std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0), perturbation(-0.1, 0.1);
@@ -84,6 +86,9 @@ struct States {
       kdl_v.push_back(kv);
       kdl_a.push_back(ka);
       kdl_ik_start.push_back(start);
+      JointVectord rled_start(6);
+      for (int i = 0; i < 6; ++i) rled_start[i] = start(static_cast<unsigned>(i));
+      ik_start.push_back(rled_start);
       const Eigen::Isometry3d pose = ToolPose(chain, ws, qk);
       poses.push_back(pose);
       const Eigen::Matrix3d R = pose.linear();
@@ -109,6 +114,14 @@ void BM_Rled_ForwardKinematics(benchmark::State& state) {
     ForwardKinematics(chain, ws, s.q[static_cast<size_t>(k++ & (kStates - 1))]);
     benchmark::DoNotOptimize(ws.tool_frame);
   }
+}
+void BM_Rled_ToolFrame(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(ToolFrame(chain, ws, s.q[static_cast<size_t>(k++ & (kStates - 1))]));
+  state.SetLabel("tool frame only");
 }
 void BM_Rled_Jacobian(benchmark::State& state) {
   const Chain chain = paper_arm::MakeChain();
@@ -165,6 +178,22 @@ void BM_Rled_InverseKinematics(benchmark::State& state) {
   state.SetLabel("analytic, all 8 solutions");
 }
 
+// Numeric IK with Ipopt, one solution from the same warm start as KDL's LMA, to 1e-9 m and
+// 1e-9 rad (KDL: L = 1, eps = 1e-9 on the norm of the 6-vector error, a comparable stop).
+void BM_Rled_NumericInverseKinematics(benchmark::State& state) {
+  const NumericInverseKinematics ik(paper_arm::MakeChain());
+  const States& s = TheStates();
+  int k = 0, failures = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    const NumericIkResult result = ik.Solve(s.poses[i], s.ik_start[i]);
+    if (!result.converged()) ++failures;
+    benchmark::DoNotOptimize(result.q.data());
+  }
+  state.counters["failure_rate"] = static_cast<double>(failures) / static_cast<double>(std::max(k, 1));
+  state.SetLabel("Ipopt, one solution, warm start 0.1 rad away, 1e-9");
+}
+
 // ---- KDL ----
 void BM_Kdl_ForwardKinematics(benchmark::State& state) {
   const KDL::Chain chain = MakeKdlPaperArm();
@@ -176,6 +205,18 @@ void BM_Kdl_ForwardKinematics(benchmark::State& state) {
     solver.JntToCart(s.kdl_q[static_cast<size_t>(k++ & (kStates - 1))], frame);
     benchmark::DoNotOptimize(frame);
   }
+}
+void BM_Kdl_ForwardKinematicsAllFrames(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainFkSolverPos_recursive solver(chain);
+  const States& s = TheStates();
+  std::vector<KDL::Frame> frames(6);
+  int k = 0;
+  for (auto _ : state) {
+    solver.JntToCart(s.kdl_q[static_cast<size_t>(k++ & (kStates - 1))], frames);
+    benchmark::DoNotOptimize(frames.data());
+  }
+  state.SetLabel("all segment frames");
 }
 void BM_Kdl_Jacobian(benchmark::State& state) {
   const KDL::Chain chain = MakeKdlPaperArm();
@@ -252,8 +293,27 @@ void BM_Kdl_InverseKinematics(benchmark::State& state) {
   state.SetLabel("LMA numeric, one solution, warm start 0.1 rad away");
 }
 
-BENCHMARK(BM_Rled_ForwardKinematics)->Unit(benchmark::kNanosecond);
+// KDL's LMA to the same accuracy as rled's numeric IK: L = 1 (1 m per rad, rled's default
+// weight), eps = 1e-9.
+void BM_Kdl_NumericInverseKinematics(benchmark::State& state) {
+  const KDL::Chain chain = MakeKdlPaperArm();
+  KDL::ChainIkSolverPos_LMA solver(chain, Eigen::Matrix<double, 6, 1>::Ones(), 1e-9, 500);
+  KDL::JntArray q(6);
+  const States& s = TheStates();
+  int k = 0, failures = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    if (solver.CartToJnt(s.kdl_ik_start[i], s.kdl_poses[i], q) < 0) ++failures;
+    benchmark::DoNotOptimize(q.data.data());
+  }
+  state.counters["failure_rate"] = static_cast<double>(failures) / static_cast<double>(std::max(k, 1));
+  state.SetLabel("LMA, L = 1, eps = 1e-9, same warm start");
+}
+
+BENCHMARK(BM_Rled_ToolFrame)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_ForwardKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_ForwardKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_ForwardKinematicsAllFrames)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_Jacobian)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_Jacobian)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_JacobianDot)->Unit(benchmark::kNanosecond);
@@ -266,6 +326,8 @@ BENCHMARK(BM_Rled_ForwardDynamics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_ForwardDynamics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_InverseKinematics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_InverseKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_NumericInverseKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Kdl_NumericInverseKinematics)->Unit(benchmark::kNanosecond);
 
 // Collects each run's CPU time per iteration (ns; CPU rather than wall time, so that a
 // busy machine does not skew the ratios) so that main can print the ratios.
@@ -293,18 +355,32 @@ int main(int argc, char** argv) {
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\nrled against KDL on the paper's arm (CPU time per call; speed-up = KDL / rled; target >= 3x)\n");
-  std::printf("%-20s %12s %12s %10s\n", "algorithm", "rled (ns)", "KDL (ns)", "speed-up");
+  std::printf("%-28s %12s %12s %10s\n", "call (same outputs)", "rled (ns)", "KDL (ns)", "speed-up");
   bool all_met = true;
   int pairs = 0;
-  for (const char* name : {"ForwardKinematics", "Jacobian", "JacobianDot", "MassMatrix", "Rnea", "ForwardDynamics",
-                           "InverseKinematics"}) {
-    const auto rled = reporter.times().find(std::string("BM_Rled_") + name);
-    const auto kdl = reporter.times().find(std::string("BM_Kdl_") + name);
+  // {label, rled benchmark, KDL benchmark}: each pair computes the same outputs.
+  const char* const kPairs[][3] = {
+      {"FK, tool frame only", "ToolFrame", "ForwardKinematics"},
+      {"FK, all frames", "ForwardKinematics", "ForwardKinematicsAllFrames"},
+      {"Jacobian", "Jacobian", "Jacobian"},
+      {"J-dot", "JacobianDot", "JacobianDot"},
+      {"M (CRBA vs JntToMass)", "MassMatrix", "MassMatrix"},
+      {"RNEA", "Rnea", "Rnea"},
+      {"forward dynamics", "ForwardDynamics", "ForwardDynamics"},
+      {"IK: analytic 8 vs LMA 1", "InverseKinematics", "InverseKinematics"},
+      {"IK: numeric vs LMA, 1e-9", "NumericInverseKinematics", "NumericInverseKinematics"},
+  };
+  for (const auto& pair : kPairs) {
+    const auto rled = reporter.times().find(std::string("BM_Rled_") + pair[1]);
+    const auto kdl = reporter.times().find(std::string("BM_Kdl_") + pair[2]);
     if (rled == reporter.times().end() || kdl == reporter.times().end()) continue;
     const double ratio = kdl->second / rled->second;
     ++pairs;
-    all_met = all_met && ratio >= 3.0;
-    std::printf("%-20s %12.1f %12.1f %9.1fx%s\n", name, rled->second, kdl->second, ratio, ratio >= 3.0 ? "" : "  < 3x");
+    // The numeric IK pair is reported, not targeted: both are iterative solvers.
+    const bool targeted = std::string(pair[1]) != "NumericInverseKinematics";
+    if (targeted) all_met = all_met && ratio >= 3.0;
+    std::printf("%-28s %12.1f %12.1f %9.2fx%s\n", pair[0], rled->second, kdl->second, ratio,
+                !targeted ? "  (no target)" : ratio >= 3.0 ? "" : "  < 3x");
   }
   const auto ik = reporter.times().find("BM_Rled_InverseKinematics");
   if (ik != reporter.times().end()) {

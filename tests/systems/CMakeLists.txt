@@ -6,3 +6,7 @@ endif()
 add_subdirectory(trajectories)
 add_subdirectory(actuators)
 add_subdirectory(disturbances)
+add_subdirectory(manipulator_blocks)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controllers/CMakeLists.txt)  # written concurrently
+  add_subdirectory(controllers)
+endif()

@@ -19,6 +19,7 @@ rled_add_manipulator_test(forward_dynamics_test)
 rled_add_manipulator_test(autodiff_test)
 rled_add_manipulator_test(inverse_kinematics_test)
 rled_add_manipulator_test(ik_path_tracker_test)
+rled_add_manipulator_test(numeric_inverse_kinematics_test)
 rled_add_manipulator_test(manipulator_allocation_test)
 
 # Orocos KDL is a test-only dependency (BUILD-NOTES.md): no imported target.

@@ -122,5 +122,81 @@ TEST(StandardDhForwardKinematicsTest, ThetaOffsetAddsToTheJointAngle) {
   EXPECT_LT((expected.matrix() - ws.tool_frame.ToIsometry().matrix()).norm(), 1e-14);
 }
 
+// ToolFrame (tool frame only) gives ForwardKinematics' tool frame, on the closed-form DH
+// path (paper arm) and on the general path (general chain, modified DH, DH with offsets).
+TEST(ToolFrameTest, EqualsTheToolFrameOfForwardKinematics) {
+  std::mt19937 rng(3);
+  std::vector<DhJoint> craig(5), offsets(3);
+  for (size_t i = 0; i < craig.size(); ++i) {
+    craig[i].dh = {.d = 0.1 * static_cast<double>(i), .a = 0.2, .alpha = 0.4 * static_cast<double>(i) - 0.7,
+                   .theta_offset = 0.1};
+  }
+  for (size_t i = 0; i < offsets.size(); ++i) {
+    offsets[i].dh = {.d = 0.1, .a = 0.3, .alpha = 0.5, .theta_offset = 0.25 * static_cast<double>(i)};
+  }
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.translation() << 0.01, -0.02, 0.12;
+  tool.linear() = testing::RandomRotation(rng);
+  std::vector<Chain> chains = {paper_arm::MakeChain(), paper_arm::MakeChain().WithTool(tool),
+                               testing::RandomGeneralChain(rng, 7), ChainFromModifiedDh("craig", craig, tool),
+                               ChainFromStandardDh("offsets", offsets, tool)};
+  const bool expected_z_axis_form[] = {true, true, false, false, false};
+  for (size_t c = 0; c < chains.size(); ++c) {
+    const Chain& chain = chains[c];
+    Workspace<double> full(chain), tool_only(chain);
+    EXPECT_EQ(tool_only.z_axis_form, expected_z_axis_form[c]) << chain.name();
+    for (int trial = 0; trial < 50; ++trial) {
+      const JointVectord q = testing::RandomJointVector(rng, chain.num_joints(), 3.5);
+      ForwardKinematics(chain, full, q);
+      const Placement<double>& T = ToolFrame(chain, tool_only, q);
+      EXPECT_LT((T.R - full.tool_frame.R).cwiseAbs().maxCoeff(), 1e-15) << chain.name() << ", trial " << trial;
+      EXPECT_LT((T.p - full.tool_frame.p).cwiseAbs().maxCoeff(), 1e-15) << chain.name() << ", trial " << trial;
+    }
+  }
+}
+
+// The closed-form DH path of ForwardKinematics gives the frames of the general path: the
+// paper arm rebuilt in URDF form (each DH link transform as the next joint's placement)
+// has the same joint frames, axes and tool frame but goes through the general code.
+TEST(ForwardKinematicsPathsTest, DhClosedFormEqualsGeneralPath) {
+  const Chain dh = paper_arm::MakeChain();
+  std::vector<Segment> segments = dh.segments();
+  for (size_t i = 0; i + 1 < segments.size(); ++i) {
+    segments[i + 1].joint.placement = segments[i].link.frame_in_joint;
+    segments[i].link.frame_in_joint = Eigen::Isometry3d::Identity();
+  }
+  const Eigen::Isometry3d tool = segments.back().link.frame_in_joint * dh.tool_in_last_link();
+  segments.back().link.frame_in_joint = Eigen::Isometry3d::Identity();
+  const Chain urdf("paper arm, URDF form", segments, tool);
+  Workspace<double> ws_dh(dh), ws_urdf(urdf);
+  ASSERT_TRUE(ws_dh.z_axis_form);
+  ASSERT_FALSE(ws_urdf.z_axis_form);
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 100; ++trial) {
+    const JointVectord q = testing::RandomJointVector(rng, 6, kPi);
+    ForwardKinematics(dh, ws_dh, q);
+    ForwardKinematics(urdf, ws_urdf, q);
+    for (size_t i = 0; i < 6; ++i) {
+      EXPECT_LT((ws_dh.joint_frames[i].R - ws_urdf.joint_frames[i].R).cwiseAbs().maxCoeff(), 1e-15);
+      EXPECT_LT((ws_dh.joint_frames[i].p - ws_urdf.joint_frames[i].p).cwiseAbs().maxCoeff(), 1e-15);
+      EXPECT_LT((ws_dh.axis[i] - ws_urdf.axis[i]).cwiseAbs().maxCoeff(), 1e-15);
+    }
+    EXPECT_LT((ws_dh.tool_frame.R - ws_urdf.tool_frame.R).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((ws_dh.tool_frame.p - ws_urdf.tool_frame.p).cwiseAbs().maxCoeff(), 1e-15);
+  }
+}
+
+TEST(ToolFrameTest, WrongSizeAndNanAreErrors) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  EXPECT_THAT([&] { ToolFrame(chain, ws, JointVectord::Zero(5)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("ToolFrame: q has size 5 but chain 'paper arm' has 6 joints")));
+  JointVectord q = JointVectord::Zero(6);
+  q[2] = std::nan("");
+  EXPECT_THAT([&] { ToolFrame(chain, ws, q); },
+              ::testing::ThrowsMessage<std::invalid_argument>(MatchesRegex("ToolFrame: q\\[2\\] \\(joint 3.*\\) is nan")));
+}
+
 }  // namespace
 }  // namespace rled::manipulator

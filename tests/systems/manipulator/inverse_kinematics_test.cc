@@ -56,6 +56,29 @@ TEST(WrapAngleTest, RangeIsOpenAtMinusPi) {
   EXPECT_NEAR(WrapAngle(-7.0), -7.0 + 2 * kPi, 1e-15);
 }
 
+// The fast path (one exact step of 2π within ±2.5π) gives exactly std::remainder's result.
+TEST(WrapAngleTest, EqualsTheRemainderForm) {
+  auto reference = [](double x) {
+    const double r = std::remainder(x, 2.0 * kPi);
+    return r <= -kPi ? r + 2.0 * kPi : r;
+  };
+  std::mt19937 rng(72);
+  std::uniform_real_distribution<double> uniform(-25.0, 25.0);
+  for (int i = 0; i < 200000; ++i) {
+    const double x = uniform(rng);
+    ASSERT_EQ(WrapAngle(x), reference(x)) << x;
+  }
+  for (double x : {kPi, -kPi, 2 * kPi, -2 * kPi, 2.5 * kPi, -2.5 * kPi, 3 * kPi, -3 * kPi, 0.0, 1e10, -1e10}) {
+    EXPECT_EQ(WrapAngle(x), reference(x)) << x;
+    EXPECT_TRUE(WrapAngle(x) > -kPi && WrapAngle(x) <= kPi) << x;
+  }
+  for (double x : {kPi, 2.5 * kPi, -kPi, -2.5 * kPi}) {
+    for (double y : {std::nextafter(x, 0.0), std::nextafter(x, 100.0), std::nextafter(x, -100.0)}) {
+      EXPECT_EQ(WrapAngle(y), reference(y)) << y;
+    }
+  }
+}
+
 // For random configurations, all 8 solutions reproduce the pose to 1e-10 and the
 // generating q is among them, under the label its q1 and q5 predict.
 TEST_F(GeometricIkTest, RoundTripOfRandomConfigurations) {

@@ -30,5 +30,27 @@ TEST(SinCosTest, MatchesTheLibraryToAFewUlp) {
   }
 }
 
+// SinCosArray (two lanes at a time with SSE2) is bit for bit SinCos, for every count,
+// for large angles (library fallback) and for −0.
+TEST(SinCosTest, ArrayFormIsBitForBitTheScalarForm) {
+  std::mt19937 rng(102);
+  std::uniform_real_distribution<double> uniform(-10.0, 10.0);
+  for (int n = 1; n <= 12; ++n) {
+    for (int trial = 0; trial < 2000; ++trial) {
+      double x[12], s[12], c[12];
+      for (int i = 0; i < n; ++i) x[i] = uniform(rng) * (trial % 7 == 0 ? 1e6 : 1.0);
+      if (trial == 1) x[0] = -0.0;
+      internal::SinCosArray(x, n, s, c);
+      for (int i = 0; i < n; ++i) {
+        double s0, c0;
+        internal::SinCos(x[i], s0, c0);
+        EXPECT_EQ(std::signbit(s[i]), std::signbit(s0)) << x[i];
+        EXPECT_EQ(s[i], s0) << "x = " << x[i] << ", n = " << n;
+        EXPECT_EQ(c[i], c0) << "x = " << x[i] << ", n = " << n;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rled::manipulator

@@ -1,0 +1,143 @@
+#include "rled/diagrams/reference_diagram.h"
+
+#include <stdexcept>
+
+#include "rled/framework/diagram_builder.h"
+#include "rled/framework/primitives/adder.h"
+#include "rled/framework/primitives/multiplexer.h"
+#include "rled/systems/disturbances/band_limited_noise_source.h"
+#include "rled/systems/disturbances/sinusoid_source.h"
+#include "rled/systems/manipulator/paper_arm.h"
+
+namespace rled::diagrams {
+namespace {
+
+std::vector<std::string> LogColumns() {
+  std::vector<std::string> names;
+  auto add = [&](const std::string& base, int n) {
+    for (int j = 1; j <= n; ++j) names.push_back(base + "_" + std::to_string(j));
+  };
+  add("q", 6);
+  add("qdot", 6);
+  add("q_d", 6);
+  add("qdot_d", 6);
+  add("s", 6);
+  names.push_back("beta_hat");
+  add("v", 6);
+  add("i", 6);
+  return names;
+}
+
+// The sinusoid of `spec`, plus its band-limited noise when enabled; returns the port
+// that carries the sum.
+const OutputPort& AddDisturbance(DiagramBuilder& builder, const std::string& name, const DisturbanceSpec& spec) {
+  auto* sinusoid = builder.AddSystem<disturbances::SinusoidSource>(name, spec.amplitude, spec.frequency);
+  if (!spec.noise) return sinusoid->get_value_output_port();
+  auto* noise = builder.AddSystem<disturbances::BandLimitedNoiseSource>(name + "_noise", spec.noise_options);
+  auto* sum = builder.AddSystem<Adder>(name + "_total", 2, static_cast<int>(spec.amplitude.size()));
+  builder.Connect(sinusoid->get_value_output_port(), sum->get_input_port(0));
+  builder.Connect(noise->get_value_output_port(), sum->get_input_port(1));
+  return sum->get_output_port();
+}
+
+}  // namespace
+
+manipulator::Chain MakeRobot(const Scenario& scenario) {
+  if (scenario.robot.model != "paper") {
+    throw std::invalid_argument("scenario: robot.model '" + scenario.robot.model + "' is not known (known: paper)");
+  }
+  return manipulator::paper_arm::MakeChain();
+}
+
+manipulator::Vector6d InitialJointAngles(const Scenario& scenario) {
+  if (scenario.initial.q) return *scenario.initial.q;
+  const trajectories::OperationalTrajectory trajectory = MakeTrajectory(scenario);
+  const double t0 = trajectory.start_time();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = trajectory.Rotation(t0);
+  pose.translation() = trajectory.Position(t0);
+  const manipulator::IkResult ik = manipulator::paper_arm::MakeInverseKinematics().Solve(pose);
+  if (ik.status != manipulator::IkStatus::kSolved || !ik.has_solution(scenario.ik_solution)) {
+    throw std::invalid_argument("scenario: the initial pose has no IK solution " +
+                                std::to_string(scenario.ik_solution) + " for q(0): " + ik.reason());
+  }
+  return ik.solution(scenario.ik_solution);
+}
+
+ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
+  ValidateScenario(scenario);
+  ReferenceDiagram out;
+  const manipulator::Chain chain = MakeRobot(scenario);
+  out.initial_q = InitialJointAngles(scenario);
+  const bool with_jerk = scenario.controller.use_reference_jerk;
+
+  DiagramBuilder builder("rled");
+  // Desired motion in operational space, then in joint space (MODEL.md §1, §4).
+  auto* trajectory = builder.AddSystem<trajectories::OperationalTrajectorySource>("trajectory",
+                                                                                   MakeTrajectory(scenario));
+  manipulator::JointSpaceReferenceOptions ik_options;
+  ik_options.solution_number = scenario.ik_solution;
+  ik_options.with_jerk = with_jerk;
+  ik_options.unwrap_period = scenario.ik_unwrap_period_s;
+  ik_options.initial_reference = out.initial_q;
+  auto* ik = builder.AddSystem<manipulator::JointSpaceReference>(
+      "inverse_kinematics", chain, manipulator::paper_arm::MakeInverseKinematics(), ik_options);
+  builder.Connect(trajectory->get_position_output_port(), ik->GetInputPort("position"));
+  builder.Connect(trajectory->get_rotation_output_port(), ik->GetInputPort("rotation"));
+  builder.Connect(trajectory->get_twist_output_port(), ik->GetInputPort("twist"));
+  builder.Connect(trajectory->get_acceleration_output_port(), ik->GetInputPort("acceleration"));
+  if (with_jerk) builder.Connect(trajectory->get_jerk_output_port(), ik->GetInputPort("jerk"));
+
+  // Controller (MODEL.md §3), with the plant's model as its nominal one: the paper's
+  // uncertainty is the input-matrix error of the options (MODEL.md §4).
+  auto* controller =
+      builder.AddSystem<controllers::SlidingModeController>("controller", chain, scenario.motors, scenario.controller);
+  // Plant (MODEL.md §2): motors and arm.
+  auto* motors = builder.AddSystem<actuators::DcMotors>("motors", scenario.motors, scenario.initial.current);
+  manipulator::ArmDynamicsOptions arm_options;
+  arm_options.max_joint_speed = scenario.max_joint_speed;
+  auto* arm = builder.AddSystem<manipulator::ArmDynamics>("arm", chain, out.initial_q, scenario.initial.qdot,
+                                                          arm_options);
+  const OutputPort& w_R = AddDisturbance(builder, "w_R", scenario.arm_disturbance);
+  const OutputPort& w_A = AddDisturbance(builder, "w_A", scenario.motor_disturbance);
+
+  builder.Connect(ik->GetOutputPort("q_d"), controller->get_q_d_input_port());
+  builder.Connect(ik->GetOutputPort("qdot_d"), controller->get_qdot_d_input_port());
+  builder.Connect(ik->GetOutputPort("qddot_d"), controller->get_qddot_d_input_port());
+  builder.Connect(ik->GetOutputPort("qdddot_d"), controller->get_qdddot_d_input_port());
+  builder.Connect(arm->get_q_output_port(), controller->get_q_input_port());
+  builder.Connect(arm->get_qdot_output_port(), controller->get_qdot_input_port());
+  builder.Connect(arm->get_qddot_output_port(), controller->get_qddot_input_port());
+  builder.Connect(controller->get_voltage_output_port(), motors->get_voltage_input_port());
+  builder.Connect(arm->get_qdot_output_port(), motors->get_joint_velocity_input_port());
+  builder.Connect(w_A, motors->get_disturbance_input_port());
+  builder.Connect(motors->get_torque_output_port(), arm->get_torque_input_port());
+  builder.Connect(w_R, arm->get_disturbance_input_port());
+
+  // Everything timeseries.csv is made of.
+  auto* signals = builder.AddSystem<Multiplexer>(
+      "signals", std::vector<PortSpec>{{"q", 6}, {"qdot", 6}, {"q_d", 6}, {"qdot_d", 6}, {"s", 6}, {"beta_hat", 1},
+                                       {"v", 6}, {"i", 6}});
+  builder.Connect(arm->get_q_output_port(), signals->GetInputPort("q"));
+  builder.Connect(arm->get_qdot_output_port(), signals->GetInputPort("qdot"));
+  builder.Connect(ik->GetOutputPort("q_d"), signals->GetInputPort("q_d"));
+  builder.Connect(ik->GetOutputPort("qdot_d"), signals->GetInputPort("qdot_d"));
+  builder.Connect(controller->get_sliding_variable_output_port(), signals->GetInputPort("s"));
+  builder.Connect(controller->get_beta_hat_output_port(), signals->GetInputPort("beta_hat"));
+  builder.Connect(controller->get_voltage_output_port(), signals->GetInputPort("v"));
+  builder.Connect(motors->get_current_output_port(), signals->GetInputPort("i"));
+  auto* logger =
+      builder.AddSystem<VectorLogger>("logger", ReferenceLogLayout::kSize, scenario.log_period_s, LogColumns());
+  builder.Connect(signals->get_output_port(), logger->get_input_port());
+
+  out.diagram = builder.Build();
+  out.trajectory = trajectory;
+  out.inverse_kinematics = ik;
+  out.controller = controller;
+  out.motors = motors;
+  out.arm = arm;
+  out.logger = logger;
+  return out;
+}
+
+}  // namespace rled::diagrams

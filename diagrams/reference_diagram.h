@@ -1,0 +1,60 @@
+#pragma once
+/// The paper's closed loop (its Fig. 6; MODEL.md §2–4) as one Diagram:
+///
+///  [trajectory] ─pose, twist, acc─▶ [inverse_kinematics] ─q_d, q̇_d, q̈_d, q⃛_d─▶ [controller] ─v─▶ [motors] ─τ─▶ [arm]
+///                                                             ▲  ▲  ▲     state β̂         state i  ▲  ▲ w_A   ▲ w_R  │
+///                                                             │  │  └────────────── q̈ ─────────────┼──┼───────┼──────┤
+///                                                             │  └───────────────── q̇ ─────────────┴──┼───────┼──────┤
+///                                                             └──────────────────── q ────────────────┼───────┼──────┘
+///                                                                                           [w_A] ────┘ [w_R]─┘
+///  and a logger of [q, q̇, q_d, q̇_d, s, β̂, v, i] ("signals" → "logger").
+///
+/// The loop has no algebraic loop: the motors' τ and the arm's q, q̇ depend on state only;
+/// the arm's q̈ feeds τ and w_R through, and the controller's v feeds every input through.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rled/diagrams/scenario.h"
+#include "rled/framework/diagram.h"
+#include "rled/framework/primitives/vector_logger.h"
+#include "rled/systems/actuators/dc_motors.h"
+#include "rled/systems/controllers/sliding_mode_controller.h"
+#include "rled/systems/manipulator/chain.h"
+#include "rled/systems/manipulator_blocks/arm_dynamics.h"
+#include "rled/systems/manipulator_blocks/joint_space_reference.h"
+#include "rled/systems/trajectories/operational_trajectory_source.h"
+
+namespace rled::diagrams {
+
+/// Where each signal is in the logger's input (and so in the VectorLog it records).
+struct ReferenceLogLayout {
+  static constexpr int kQ = 0, kQdot = 6, kQd = 12, kQdotD = 18, kS = 24, kBetaHat = 30, kV = 31, kCurrent = 37;
+  static constexpr int kSize = 43;
+};
+
+/// The built diagram and its parts (owned by `diagram`).
+struct ReferenceDiagram {
+  std::unique_ptr<Diagram> diagram;
+  const trajectories::OperationalTrajectorySource* trajectory = nullptr;
+  const manipulator::JointSpaceReference* inverse_kinematics = nullptr;
+  const controllers::SlidingModeController* controller = nullptr;
+  const actuators::DcMotors* motors = nullptr;
+  const manipulator::ArmDynamics* arm = nullptr;
+  const VectorLogger* logger = nullptr;
+  /// q(0) of the arm: the scenario's, or the IK solution of the initial pose.
+  manipulator::Vector6d initial_q = manipulator::Vector6d::Zero();
+};
+
+/// The arm of the scenario (only the paper's now: paper_arm::MakeChain()).
+manipulator::Chain MakeRobot(const Scenario& scenario);
+
+/// q(0) of MODEL.md §4: the scenario's, or IK solution `ik_solution` of the trajectory's
+/// initial pose (std::invalid_argument when it does not exist).
+manipulator::Vector6d InitialJointAngles(const Scenario& scenario);
+
+/// Builds the diagram of `scenario` (validated first; std::invalid_argument on a bad one).
+ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario);
+
+}  // namespace rled::diagrams

@@ -1,0 +1,97 @@
+#pragma once
+/// Everything that defines one run of the paper's system (MODEL.md §4): the robot, its
+/// motors, the disturbances, the desired path, the controller, the initial state, the
+/// integrator, the duration and what to report. PaperScenario() is the reference run;
+/// scenario files (scenario_yaml.h) change any part of it.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "rled/framework/integrators/integrator_factory.h"
+#include "rled/systems/actuators/dc_motor_parameters.h"
+#include "rled/systems/controllers/sliding_mode_controller.h"
+#include "rled/systems/disturbances/band_limited_noise_source.h"
+#include "rled/systems/manipulator/types.h"
+#include "rled/systems/trajectories/operational_trajectory.h"
+
+namespace rled::diagrams {
+
+/// The arm. Only the paper's (MODEL.md §1–2) exists now; URDF comes later.
+struct RobotSpec {
+  std::string model = "paper";
+};
+
+/// A sinusoidal disturbance a ⊙ sin(ω t) (MODEL.md §4), plus optional band-limited noise.
+struct DisturbanceSpec {
+  Eigen::VectorXd amplitude = Eigen::VectorXd::Ones(6);  ///< N·m for w_R, V for w_A
+  double frequency = 0.0;                                ///< ω, rad/s
+  /// Band-limited noise added to the sinusoid (disturbances::BandLimitedNoiseSource).
+  bool noise = false;
+  disturbances::BandLimitedNoiseOptions noise_options;
+};
+
+/// The desired path: the paper's (MODEL.md §4) or a list of segments.
+struct TrajectorySpec {
+  /// "paper": trajectories::PaperTrajectory(), `segments` ignored. "segments": `segments`.
+  std::string kind = "paper";
+  std::vector<trajectories::Segment> segments;
+  double start_time = 0.0;
+};
+
+/// The initial state (MODEL.md §4): q(0) = IK solution of the initial pose unless given,
+/// q̇(0) = 0, i(0) = 0.
+struct InitialState {
+  std::optional<manipulator::Vector6d> q;
+  manipulator::Vector6d qdot = manipulator::Vector6d::Zero();
+  manipulator::Vector6d current = manipulator::Vector6d::Zero();
+};
+
+/// What a run writes (apps/simulate_command.h).
+struct OutputSpec {
+  std::string directory = "out";
+  bool figures = true;
+};
+
+struct Scenario {
+  std::string name = "paper";
+  RobotSpec robot;
+  actuators::DcMotorParameters motors = actuators::PaperMotorParameters();
+  DisturbanceSpec arm_disturbance;    ///< w_R
+  DisturbanceSpec motor_disturbance;  ///< w_A
+  TrajectorySpec trajectory;
+  int ik_solution = 2;              ///< MODEL.md §1: the paper tracks solution 2
+  double ik_unwrap_period_s = 0.1;  ///< the IK block's branch reference update (JointSpaceReferenceOptions)
+  controllers::SlidingModeControllerOptions controller;
+  InitialState initial;
+  std::string integrator = "cvode-bdf";
+  IntegratorSettings integrator_settings;
+  double duration_s = 8.0;
+  double log_period_s = 1e-3;
+  /// Start of the steady window over which the steady-state errors are reported.
+  double steady_from_s = 3.0;
+  /// Divergence guard of the arm (ArmDynamicsOptions::max_joint_speed), rad/s.
+  double max_joint_speed = 100.0;
+  OutputSpec output;
+};
+
+/// MODEL.md §4 exactly: controller (55) with update law (52), λ = 10, Φ = 0.01, γ = 1e4,
+/// β̂(0) = 0, consistent back-EMF model, B̂3 = (1 + 0.4 sin 10t) B3; w_R = 1 sin 10t N·m,
+/// w_A = 1 sin 5t V; the paper's path; q(0) from IK solution 2; no voltage clipping;
+/// 8 s; CVODE BDF (rtol 1e-6, atol 1e-9).
+Scenario PaperScenario();
+
+/// The trajectory the scenario describes.
+trajectories::OperationalTrajectory MakeTrajectory(const Scenario& scenario);
+
+/// The field paths (e.g. "controller.phi") where `a` and `b` differ; empty when equal.
+std::vector<std::string> ScenarioDifferences(const Scenario& a, const Scenario& b);
+inline bool operator==(const Scenario& a, const Scenario& b) { return ScenarioDifferences(a, b).empty(); }
+
+/// Checks values a file cannot express wrongly by type (sizes, ranges); throws
+/// std::invalid_argument naming the field.
+void ValidateScenario(const Scenario& scenario);
+
+}  // namespace rled::diagrams

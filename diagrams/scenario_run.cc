@@ -1,0 +1,190 @@
+#include "rled/diagrams/scenario_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "rled/diagrams/reference_diagram.h"
+#include "rled/framework/integrators/integrator_factory.h"
+#include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/inverse_kinematics.h"
+#include "rled/systems/manipulator/workspace.h"
+
+namespace rled::diagrams {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Column offsets of the timeseries (TimeseriesColumns()).
+struct Columns {
+  static constexpr int kQ = 0, kQd = 6, kE = 12, kS = 18, kBetaHat = 24, kV = 25, kI = 31, kEInf = 37, kSInf = 38,
+                       kP = 39, kPd = 42, kPositionError = 45, kAxisError = 46, kQdot = 49, kSize = 55;
+};
+
+// The raw log of the diagram → the timeseries with e, ‖·‖∞ and end-effector errors.
+VectorLog MakeTimeseries(const Scenario& scenario, const VectorLog& raw) {
+  using L = ReferenceLogLayout;
+  VectorLog out(Columns::kSize, TimeseriesColumns());
+  out.Reserve(raw.num_samples());
+  const manipulator::Chain chain = MakeRobot(scenario);
+  manipulator::Workspace<double> ws(chain);
+  const trajectories::OperationalTrajectory trajectory = MakeTrajectory(scenario);
+  Eigen::VectorXd row(Columns::kSize);
+  for (int k = 0; k < raw.num_samples(); ++k) {
+    const double t = raw.time(k);
+    const auto x = raw.sample(k);
+    const manipulator::Vector6d q = x.segment<6>(L::kQ), q_d = x.segment<6>(L::kQd);
+    // e = q − q_d compared modulo 2π (MODEL.md §3).
+    manipulator::Vector6d e;
+    for (int j = 0; j < 6; ++j) e[j] = manipulator::WrapAngle(q[j] - q_d[j]);
+    row.segment<6>(Columns::kQ) = q;
+    row.segment<6>(Columns::kQd) = q_d;
+    row.segment<6>(Columns::kE) = e;
+    row.segment<6>(Columns::kS) = x.segment<6>(L::kS);
+    row[Columns::kBetaHat] = x[L::kBetaHat];
+    row.segment<6>(Columns::kV) = x.segment<6>(L::kV);
+    row.segment<6>(Columns::kI) = x.segment<6>(L::kCurrent);
+    row[Columns::kEInf] = e.cwiseAbs().maxCoeff();
+    row[Columns::kSInf] = x.segment<6>(L::kS).cwiseAbs().maxCoeff();
+    // End effector against the desired pose (the paper's Figs. 8–9).
+    const Eigen::Isometry3d pose = manipulator::ToolPose(chain, ws, q);
+    const Eigen::Vector3d p_d = trajectory.Position(t);
+    const Eigen::Matrix3d R_d = trajectory.Rotation(t);
+    row.segment<3>(Columns::kP) = pose.translation();
+    row.segment<3>(Columns::kPd) = p_d;
+    row[Columns::kPositionError] = 1e3 * (pose.translation() - p_d).norm();
+    for (int a = 0; a < 3; ++a) row[Columns::kAxisError + a] = (pose.linear().col(a) - R_d.col(a)).norm();
+    row.segment<6>(Columns::kQdot) = x.segment<6>(L::kQdot);
+    out.Append(t, row);
+  }
+  return out;
+}
+
+// "; at t = … the fastest joint is …" for messages that name no joint.
+std::string DescribeJoints(const Eigen::Ref<const Eigen::VectorXd>& arm_state) {
+  if (arm_state.size() < 12) return "";
+  Eigen::Index fastest = 0;
+  const double speed = arm_state.tail(6).cwiseAbs().maxCoeff(&fastest);
+  std::ostringstream s;
+  s << "; the fastest joint then is joint " << (fastest + 1) << " (|qdot_" << (fastest + 1) << "| = " << speed
+    << " rad/s)";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> TimeseriesColumns() {
+  std::vector<std::string> names;
+  auto add = [&](const std::string& base) {
+    for (int j = 1; j <= 6; ++j) names.push_back(base + "_" + std::to_string(j));
+  };
+  add("q");
+  add("q_d");
+  add("e");
+  add("s");
+  names.push_back("beta_hat");
+  add("v");
+  add("i");
+  for (const char* name : {"e_inf", "s_inf", "p_x", "p_y", "p_z", "p_d_x", "p_d_y", "p_d_z", "position_error_mm",
+                           "x_axis_error", "y_axis_error", "z_axis_error"}) {
+    names.push_back(name);
+  }
+  add("qdot");
+  return names;
+}
+
+ScenarioSummary Summarize(const Scenario& scenario, const VectorLog& log) {
+  ScenarioSummary out;
+  const double phi = scenario.controller.phi;
+  out.phi = phi;
+  out.lambda = scenario.controller.lambda;
+  out.e_bound_rad = phi / (scenario.controller.lambda * scenario.controller.lambda);
+  out.steady_from_s = scenario.steady_from_s;
+  out.voltage_limit_V = scenario.motors.V_max;
+  out.peak_voltage_V = Eigen::VectorXd::Zero(6);
+  out.chattering_index_per_joint = Eigen::VectorXd::Zero(6);
+  const int n = log.num_samples();
+  if (n == 0) {
+    out.reaching_time_s = kNaN;
+    return out;
+  }
+  out.simulated_time_s = log.time(n - 1) - log.time(0);
+  // Reaching: the last sample outside the layer; the layer holds from the next one on.
+  int first_inside = 0;
+  for (int k = n - 1; k >= 0; --k) {
+    if (log.sample(k)[Columns::kSInf] > phi) {
+      first_inside = k + 1;
+      break;
+    }
+  }
+  if (first_inside >= n) {
+    out.reaching_time_s = kNaN;
+    out.max_s_inf_after_reaching = kNaN;
+    out.beta_hat_change_after_reaching = kNaN;
+  } else {
+    out.reaching_time_s = log.time(first_inside);
+    out.max_s_inf_after_reaching = 0.0;
+    for (int k = first_inside; k < n; ++k) {
+      out.max_s_inf_after_reaching = std::max(out.max_s_inf_after_reaching, log.sample(k)[Columns::kSInf]);
+    }
+    out.beta_hat_change_after_reaching =
+        log.sample(n - 1)[Columns::kBetaHat] - log.sample(first_inside)[Columns::kBetaHat];
+  }
+  out.beta_hat_final = log.sample(n - 1)[Columns::kBetaHat];
+  bool any_steady = false;
+  for (int k = 0; k < n; ++k) {
+    const auto x = log.sample(k);
+    out.peak_voltage_V = out.peak_voltage_V.cwiseMax(x.segment<6>(Columns::kV).cwiseAbs());
+    if (k > 0) out.chattering_index_per_joint += (x.segment<6>(Columns::kV) - log.sample(k - 1).segment<6>(Columns::kV)).cwiseAbs();
+    if (log.time(k) >= scenario.steady_from_s) {
+      any_steady = true;
+      out.max_e_inf_steady_rad = std::max(out.max_e_inf_steady_rad, x[Columns::kEInf]);
+      out.max_position_error_steady_mm = std::max(out.max_position_error_steady_mm, x[Columns::kPositionError]);
+      out.max_orientation_error_steady =
+          out.max_orientation_error_steady.cwiseMax(x.segment<3>(Columns::kAxisError));
+    }
+  }
+  if (!any_steady) {
+    out.max_e_inf_steady_rad = out.max_position_error_steady_mm = kNaN;
+    out.max_orientation_error_steady.setConstant(kNaN);
+  }
+  if (out.simulated_time_s > 0) out.chattering_index_per_joint /= out.simulated_time_s;
+  out.chattering_index = out.chattering_index_per_joint.sum();
+  return out;
+}
+
+ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  ReferenceDiagram built = BuildReferenceDiagram(scenario);
+  const Diagram& diagram = *built.diagram;
+  Simulator simulator(diagram);
+  simulator.SetIntegrator(MakeIntegrator(scenario.integrator, scenario.integrator_settings));
+  const int expected_samples =
+      scenario.log_period_s > 0 ? static_cast<int>(scenario.duration_s / scenario.log_period_s) + 2 : 1 << 16;
+  built.logger->FindMutableLog(diagram, &simulator.get_mutable_context()).Reserve(expected_samples);
+  if (options.progress) {
+    const double duration = scenario.duration_s;
+    simulator.AddObserver([&options, duration](const Context& c) { options.progress(c.get_time(), duration); },
+                          options.progress_interval_s);
+  }
+  try {
+    simulator.AdvanceTo(scenario.duration_s);
+  } catch (const SimulationError& e) {
+    auto partial = std::make_shared<ScenarioResult>();
+    partial->timeseries = MakeTimeseries(scenario, built.logger->FindLog(diagram, simulator.get_context()));
+    partial->summary = Summarize(scenario, partial->timeseries);
+    partial->summary.statistics = simulator.get_statistics();
+    std::string message = e.what();
+    if (message.find("joint") == std::string::npos) {
+      message += DescribeJoints(diagram.GetSubsystemContext(*built.arm, simulator.get_context()).get_continuous_state());
+    }
+    throw ScenarioRunError(message, e.time(), e.system_path(), std::move(partial));
+  }
+  ScenarioResult result;
+  result.timeseries = MakeTimeseries(scenario, built.logger->FindLog(diagram, simulator.get_context()));
+  result.summary = Summarize(scenario, result.timeseries);
+  result.summary.statistics = simulator.get_statistics();
+  return result;
+}
+
+}  // namespace rled::diagrams

@@ -1,0 +1,691 @@
+#include "rled/diagrams/scenario_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+namespace rled::diagrams {
+namespace {
+
+using controllers::ControllerModel;
+using controllers::SlidingModeLaw;
+
+// ---------------------------------------------------------------------------------------
+// Value checks shared by the loader and ValidateScenario.
+
+struct Check {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  const char* text = "must be finite";
+  int size = 0;  // vectors: required number of entries (0: any, at least one)
+};
+Check Finite() { return {}; }
+Check Positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false, "must be positive"}; }
+Check NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false, "must be >= 0"}; }
+Check Between(double lo, double hi, const char* text) { return {lo, hi, false, false, text}; }
+Check Sized(Check check, int size) {
+  check.size = size;
+  return check;
+}
+
+std::string FormatNumber(double x) {
+  if (std::isnan(x)) return ".nan";
+  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+// "" when x passes, else what is wrong ("must be positive, got -1").
+std::string CheckNumber(double x, const Check& check) {
+  const bool ok = std::isfinite(x) && (check.lo_open ? x > check.lo : x >= check.lo) &&
+                  (check.hi_open ? x < check.hi : x <= check.hi);
+  return ok ? "" : std::string(check.text) + ", got " + FormatNumber(x);
+}
+
+template <class Enum>
+using EnumNames = std::vector<std::pair<const char*, Enum>>;
+
+const EnumNames<SlidingModeLaw>& LawNames() {
+  static const EnumNames<SlidingModeLaw> names = {{"smc", SlidingModeLaw::kSmc},
+                                                  {"asmc", SlidingModeLaw::kAsmc},
+                                                  {"asmc-boundary-layer", SlidingModeLaw::kAsmcBoundaryLayer}};
+  return names;
+}
+const EnumNames<ControllerModel>& ModelNames() {
+  static const EnumNames<ControllerModel> names = {{"none", ControllerModel::kNone},
+                                                   {"back-emf-consistent", ControllerModel::kBackEmfConsistent},
+                                                   {"back-emf-literal", ControllerModel::kBackEmfLiteral},
+                                                   {"full", ControllerModel::kFull}};
+  return names;
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// One description of the file format: every visitor (loader, writer, validator) walks it.
+
+template <class V>
+void VisitDisturbance(V& v, DisturbanceSpec& d) {
+  v.Value("amplitude", d.amplitude, Sized(Finite(), 6));
+  v.Value("frequency", d.frequency, Finite());
+  v.Group("noise", [&] {
+    v.Value("enabled", d.noise);
+    v.Value("rms", d.noise_options.rms, Sized(NonNegative(), 6));
+    v.Value("f_min_hz", d.noise_options.f_min_hz, NonNegative());
+    v.Value("f_max_hz", d.noise_options.f_max_hz, Positive());
+    v.Value("num_components", d.noise_options.num_components, Between(1, 1e6, "must be in [1, 1e6]"));
+    v.Value("seed", d.noise_options.seed);
+  });
+}
+
+template <class V>
+void VisitScenario(V& v, Scenario& s) {
+  v.Value("name", s.name);
+  v.Group("robot", [&] { v.Choice("model", s.robot.model, {"paper"}); });
+  v.Group("motors", [&] { v.Motors(s.motors); });
+  v.Group("disturbances", [&] {
+    v.Group("w_R", [&] { VisitDisturbance(v, s.arm_disturbance); });
+    v.Group("w_A", [&] { VisitDisturbance(v, s.motor_disturbance); });
+  });
+  v.Group("trajectory", [&] {
+    v.Choice("kind", s.trajectory.kind, {"paper", "segments"});
+    v.Value("start_time", s.trajectory.start_time, Finite());
+    v.Segments("segments", s.trajectory.segments);
+  });
+  v.Group("ik", [&] {
+    v.Value("solution", s.ik_solution, Between(1, 8, "must be in 1..8"));
+    v.Value("unwrap_period_s", s.ik_unwrap_period_s, Positive());
+  });
+  v.Group("controller", [&] {
+    controllers::SlidingModeControllerOptions& c = s.controller;
+    v.Enum("law", c.law, LawNames());
+    v.Value("use_reference_jerk", c.use_reference_jerk);
+    v.Value("lambda", c.lambda, Positive());
+    v.Value("phi", c.phi, Positive());
+    v.Value("gamma", c.gamma, NonNegative());
+    v.Value("beta", c.beta, NonNegative());
+    v.Value("beta_hat_initial", c.beta_hat_initial, NonNegative());
+    v.Enum("model", c.model, ModelNames());
+    v.Value("input_matrix_error_amplitude", c.input_matrix_error_amplitude,
+            {-1.0, 1.0, true, true, "must be in (-1, 1) (B^3 must stay invertible)"});
+    v.Value("input_matrix_error_frequency", c.input_matrix_error_frequency, NonNegative());
+    v.Value("clip_voltage", c.clip_voltage);
+    v.Value("sample_period", c.sample_period, NonNegative());
+  });
+  v.Group("initial", [&] {
+    v.OptionalVector("q", s.initial.q, "ik");
+    v.Value("qdot", s.initial.qdot, Finite());
+    v.Value("current", s.initial.current, Finite());
+  });
+  v.Group("integrator", [&] {
+    v.Choice("name", s.integrator, IntegratorNames());
+    v.Value("step_size", s.integrator_settings.step_size, Positive());
+    v.Value("relative_tolerance", s.integrator_settings.relative_tolerance, Positive());
+    v.Value("absolute_tolerance", s.integrator_settings.absolute_tolerance, Positive());
+    v.Value("max_step", s.integrator_settings.max_step, NonNegative());
+    v.Value("initial_step", s.integrator_settings.initial_step, NonNegative());
+  });
+  v.Value("duration_s", s.duration_s, Positive());
+  v.Value("log_period_s", s.log_period_s, NonNegative());
+  v.Value("steady_from_s", s.steady_from_s, NonNegative());
+  v.Value("max_joint_speed", s.max_joint_speed, Positive());
+  v.Group("output", [&] {
+    v.Value("directory", s.output.directory);
+    v.Value("figures", s.output.figures);
+  });
+}
+
+// Segment fields, for the three visitors.
+template <class V>
+void VisitLine(V& v, trajectories::Line& x) {
+  v.Value("start_position", x.start_position, Finite());
+  v.Value("end_position", x.end_position, Finite());
+  v.Value("start_rotation", x.start_rotation, Finite());
+  v.Value("end_rotation", x.end_rotation, Finite());
+  v.Value("duration", x.duration, Positive());
+}
+template <class V>
+void VisitArc(V& v, trajectories::CircularArc& x) {
+  v.Value("centre", x.centre, Finite());
+  v.Value("axis", x.axis, Finite());
+  v.Value("start_position", x.start_position, Finite());
+  v.Value("angle", x.angle, Finite());
+  v.Value("start_rotation", x.start_rotation, Finite());
+  v.Value("end_rotation", x.end_rotation, Finite());
+  v.Value("duration", x.duration, Positive());
+}
+template <class V>
+void VisitHold(V& v, trajectories::Hold& x) {
+  v.Value("position", x.position, Finite());
+  v.Value("rotation", x.rotation, Finite());
+  v.Value("duration", x.duration, Positive());
+}
+template <class V>
+void VisitSegment(V& v, trajectories::Segment& segment) {
+  if (auto* line = std::get_if<trajectories::Line>(&segment)) VisitLine(v, *line);
+  if (auto* arc = std::get_if<trajectories::CircularArc>(&segment)) VisitArc(v, *arc);
+  if (auto* hold = std::get_if<trajectories::Hold>(&segment)) VisitHold(v, *hold);
+}
+const char* SegmentKey(const trajectories::Segment& segment) {
+  switch (segment.index()) {
+    case 0: return "line";
+    case 1: return "arc";
+    default: return "hold";
+  }
+}
+
+template <class T>
+constexpr bool kIsEigen = std::is_base_of_v<Eigen::EigenBase<T>, T>;
+
+// ---------------------------------------------------------------------------------------
+// Loader.
+
+class Loader {
+ public:
+  Loader(const YAML::Node& root, std::string file, bool strict) : file_(std::move(file)), strict_(strict) {
+    stack_.push_back({root, "", {}});
+  }
+
+  void CheckRoot() const {
+    if (!stack_.back().node.IsMap()) Throw(stack_.back().node, "", "a scenario file must be a mapping of keys");
+  }
+  void FinishRoot() { CheckUnknownKeys(); }
+
+  void Group(const char* key, const std::function<void()>& f) {
+    YAML::Node child = Child(key);
+    if (!child) return;
+    if (!child.IsMap()) Throw(child, Path(key), "must be a mapping of keys, got " + Describe(child));
+    stack_.push_back({child, Path(key), {}});
+    f();
+    CheckUnknownKeys();
+    stack_.pop_back();
+  }
+
+  template <class T>
+  void Value(const char* key, T& value, const Check& check = {}) {
+    YAML::Node child = Child(key);
+    if (!child) return;
+    Read(child, Path(key), value, check);
+  }
+
+  void Choice(const char* key, std::string& value, const std::vector<std::string>& allowed) {
+    YAML::Node child = Child(key);
+    if (!child) return;
+    std::string text;
+    Read(child, Path(key), text, {});
+    if (std::find(allowed.begin(), allowed.end(), text) == allowed.end()) {
+      Throw(child, Path(key), "must be one of " + JoinNames(allowed) + ", got '" + text + "'");
+    }
+    value = text;
+  }
+
+  template <class E>
+  void Enum(const char* key, E& value, const EnumNames<E>& names) {
+    YAML::Node child = Child(key);
+    if (!child) return;
+    std::string text;
+    Read(child, Path(key), text, {});
+    std::vector<std::string> known;
+    for (const auto& [name, e] : names) {
+      if (text == name) {
+        value = e;
+        return;
+      }
+      known.push_back(name);
+    }
+    Throw(child, Path(key), "must be one of " + JoinNames(known) + ", got '" + text + "'");
+  }
+
+  void OptionalVector(const char* key, std::optional<manipulator::Vector6d>& value, const char* none) {
+    YAML::Node child = Child(key);
+    if (!child) return;
+    if (child.IsScalar() && child.Scalar() == none) {
+      value.reset();
+      return;
+    }
+    manipulator::Vector6d q;
+    Read(child, Path(key), q, Finite());
+    value = q;
+  }
+
+  void Motors(actuators::DcMotorParameters& m) {
+    Value("R", m.R, Sized(Positive(), 6));
+    Value("L", m.L, Sized(Positive(), 6));
+    Value("K_t", m.K_t, Sized(Positive(), 6));
+    Value("V_max", m.V_max, Sized(Positive(), 6));
+    // K_v in V·s/rad, or as the datasheet gives it, in V/rpm (MODEL.md §2's table).
+    const YAML::Node& node = stack_.back().node;
+    const bool si = static_cast<bool>(node["K_v"]), rpm = static_cast<bool>(node["K_v_per_rpm"]);
+    if (si && rpm) Throw(node["K_v_per_rpm"], Path("K_v_per_rpm"), "give K_v (V s/rad) or K_v_per_rpm, not both");
+    seen().insert("K_v");
+    seen().insert("K_v_per_rpm");
+    if (rpm) {
+      actuators::MotorVector per_rpm;
+      Read(node["K_v_per_rpm"], Path("K_v_per_rpm"), per_rpm, Sized(Positive(), 6));
+      m.K_v = per_rpm.unaryExpr([](double kv) { return actuators::VoltsPerRpmToVoltSecondsPerRad(kv); });
+    } else if (si) {
+      Read(node["K_v"], Path("K_v"), m.K_v, Sized(Positive(), 6));
+    } else if (strict_) {
+      Throw(node, Path("K_v"), "missing (give K_v in V s/rad or K_v_per_rpm)");
+    }
+  }
+
+  void Segments(const char* key, std::vector<trajectories::Segment>& segments) {
+    YAML::Node child = Child(key);
+    if (!child) return;
+    const std::string path = Path(key);
+    if (!child.IsSequence()) Throw(child, path, "must be a list of segments, got " + Describe(child));
+    std::vector<trajectories::Segment> out;
+    for (std::size_t i = 0; i < child.size(); ++i) {
+      const YAML::Node item = child[i];
+      const std::string item_path = path + "[" + std::to_string(i) + "]";
+      if (!item.IsMap() || item.size() != 1) {
+        Throw(item, item_path, "must be a mapping with one key, line, arc or hold");
+      }
+      const std::string kind = item.begin()->first.Scalar();
+      trajectories::Segment segment = trajectories::Hold{Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), 0.0};
+      const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+      const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
+      if (kind == "line") {
+        segment = trajectories::Line{zero, zero, identity, identity, 0.0};
+      } else if (kind == "arc") {
+        segment = trajectories::CircularArc{zero, zero, zero, 0.0, identity, identity, 0.0};
+      } else if (kind == "hold") {
+        segment = trajectories::Hold{zero, identity, 0.0};
+      } else {
+        Throw(item.begin()->first, item_path + "." + kind, "unknown segment kind (known: line, arc, hold)");
+      }
+      const YAML::Node body = item.begin()->second;
+      const std::string body_path = item_path + "." + kind;
+      if (!body.IsMap()) Throw(body, body_path, "must be a mapping of keys, got " + Describe(body));
+      // Every field of a segment is required: there is no base segment to take it from.
+      const bool strict = strict_;
+      strict_ = true;
+      stack_.push_back({body, body_path, {}});
+      VisitSegment(*this, segment);
+      CheckUnknownKeys();
+      stack_.pop_back();
+      strict_ = strict;
+      out.push_back(segment);
+    }
+    segments = std::move(out);
+  }
+
+ private:
+  struct Level {
+    YAML::Node node;
+    std::string path;
+    std::set<std::string> seen;
+  };
+
+  std::set<std::string>& seen() { return stack_.back().seen; }
+
+  std::string Path(const std::string& key) const {
+    return stack_.back().path.empty() ? key : stack_.back().path + "." + key;
+  }
+
+  // The child `key` of the current mapping; a null node when absent (an error in strict
+  // mode) and an error when present without a value.
+  YAML::Node Child(const char* key) {
+    seen().insert(key);
+    const YAML::Node& node = stack_.back().node;
+    YAML::Node child = node[key];
+    if (!child) {
+      if (strict_) Throw(node, Path(key), "missing (every key is required here)");
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    if (child.IsNull()) Throw(KeyNode(node, key), Path(key), "missing value");
+    return child;
+  }
+
+  // The key node of `key` in `node` (for its line), or `node` itself.
+  static YAML::Node KeyNode(const YAML::Node& node, const std::string& key) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (it->first.Scalar() == key) return it->first;
+    }
+    return node;
+  }
+
+  void CheckUnknownKeys() {
+    const Level& level = stack_.back();
+    for (auto it = level.node.begin(); it != level.node.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (level.seen.count(key) == 0) {
+        std::vector<std::string> known(level.seen.begin(), level.seen.end());
+        Throw(it->first, Path(key), "unknown key (known here: " + JoinNames(known) + ")");
+      }
+    }
+  }
+
+  static std::string Describe(const YAML::Node& node) {
+    if (node.IsScalar()) return "'" + node.Scalar() + "'";
+    if (node.IsSequence()) return "a list";
+    if (node.IsMap()) return "a mapping";
+    return "nothing";
+  }
+
+  [[noreturn]] void Throw(const YAML::Node& node, const std::string& path, const std::string& what) const {
+    int line = node.Mark().line;
+    if (line < 0) line = stack_.back().node.Mark().line;
+    std::ostringstream message;
+    message << file_ << ":" << (line + 1) << ": " << (path.empty() ? "" : path + ": ") << what;
+    throw std::invalid_argument(message.str());
+  }
+
+  double ReadNumber(const YAML::Node& node, const std::string& path, const Check& check) const {
+    if (!node.IsScalar()) Throw(node, path, "must be a number, got " + Describe(node));
+    double x = 0.0;
+    try {
+      x = node.as<double>();
+    } catch (const YAML::Exception&) {
+      Throw(node, path, "must be a number, got " + Describe(node));
+    }
+    const std::string problem = CheckNumber(x, check);
+    if (!problem.empty()) Throw(node, path, problem);
+    return x;
+  }
+
+  template <class T>
+  void Read(const YAML::Node& node, const std::string& path, T& value, const Check& check) const {
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (!node.IsScalar()) Throw(node, path, "must be a string, got " + Describe(node));
+      value = node.Scalar();
+    } else if constexpr (std::is_same_v<T, bool>) {
+      bool b = false;
+      if (!node.IsScalar() || !YAML::convert<bool>::decode(node, b)) {
+        Throw(node, path, "must be true or false, got " + Describe(node));
+      }
+      value = b;
+    } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
+      if (!node.IsScalar()) Throw(node, path, "must be an integer, got " + Describe(node));
+      T x{};
+      try {
+        x = node.as<T>();
+      } catch (const YAML::Exception&) {
+        Throw(node, path, "must be an integer, got " + Describe(node));
+      }
+      const std::string problem = CheckNumber(static_cast<double>(x), check);
+      if (!problem.empty()) Throw(node, path, problem);
+      value = x;
+    } else if constexpr (std::is_same_v<T, double>) {
+      value = ReadNumber(node, path, check);
+    } else if constexpr (std::is_same_v<T, Eigen::Matrix3d>) {
+      // Rows: [[r00, r01, r02], [r10, ...], [...]].
+      if (!node.IsSequence() || node.size() != 3) Throw(node, path, "must be a 3 x 3 matrix given as 3 rows");
+      for (int r = 0; r < 3; ++r) {
+        const YAML::Node row = node[static_cast<std::size_t>(r)];
+        if (!row.IsSequence() || row.size() != 3) Throw(row, path, "must be a 3 x 3 matrix given as 3 rows");
+        for (int c = 0; c < 3; ++c) value(r, c) = ReadNumber(row[static_cast<std::size_t>(c)], path, check);
+      }
+    } else {
+      static_assert(kIsEigen<T>, "unsupported scenario field type");
+      constexpr int kFixed = T::RowsAtCompileTime;
+      const int size = kFixed != Eigen::Dynamic ? kFixed : check.size;
+      if (!node.IsSequence() || node.size() == 0) Throw(node, path, "must be a list of numbers, got " + Describe(node));
+      if (size > 0 && static_cast<int>(node.size()) != size) {
+        Throw(node, path, "must have " + std::to_string(size) + " entries, got " + std::to_string(node.size()));
+      }
+      if (static_cast<int>(node.size()) > T::MaxRowsAtCompileTime && T::MaxRowsAtCompileTime != Eigen::Dynamic) {
+        Throw(node, path, "has too many entries");
+      }
+      T out(static_cast<Eigen::Index>(node.size()));
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const std::string element = path + "[" + std::to_string(i) + "]";
+        out[static_cast<Eigen::Index>(i)] = ReadNumber(node[i], element, check);
+      }
+      value = out;
+    }
+  }
+
+  std::string file_;
+  bool strict_;
+  std::vector<Level> stack_;
+};
+
+// ---------------------------------------------------------------------------------------
+// Writer: YAML text and the flat (path, text) list, from the same walk.
+
+class Writer {
+ public:
+  std::ostringstream text;
+  std::vector<std::pair<std::string, std::string>> flat;
+
+  void Group(const char* key, const std::function<void()>& f) {
+    Line(key, "");
+    path_.push_back(key);
+    f();
+    path_.pop_back();
+  }
+  template <class T>
+  void Value(const char* key, const T& value, const Check& = {}) {
+    Line(key, Format(value));
+  }
+  void Choice(const char* key, const std::string& value, const std::vector<std::string>&) { Line(key, value); }
+  template <class E>
+  void Enum(const char* key, const E& value, const EnumNames<E>& names) {
+    for (const auto& [name, e] : names) {
+      if (e == value) Line(key, name);
+    }
+  }
+  void OptionalVector(const char* key, const std::optional<manipulator::Vector6d>& value, const char* none) {
+    Line(key, value ? Format(*value) : std::string(none));
+  }
+  void Motors(actuators::DcMotorParameters& m) {
+    Value("R", m.R);
+    Value("L", m.L);
+    Value("K_t", m.K_t);
+    Value("V_max", m.V_max);
+    Value("K_v", m.K_v);
+  }
+  void Segments(const char* key, std::vector<trajectories::Segment>& segments) {
+    if (segments.empty()) {
+      Line(key, "[]");
+      return;
+    }
+    Line(key, "");
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      const std::string kind = SegmentKey(segments[i]);
+      Indent();
+      text << "  - " << kind << ":\n";
+      path_.push_back(std::string(key) + "[" + std::to_string(i) + "]");
+      path_.push_back(kind);
+      extra_indent_ += 2;
+      VisitSegment(*this, segments[i]);
+      extra_indent_ -= 2;
+      path_.pop_back();
+      path_.pop_back();
+    }
+  }
+
+ private:
+  void Indent() { text << std::string(2 * path_.size() + static_cast<std::size_t>(extra_indent_), ' '); }
+  void Line(const std::string& key, const std::string& value) {
+    Indent();
+    text << key << ":" << (value.empty() ? "" : " " + value) << "\n";
+    if (value.empty()) return;
+    std::string path;
+    for (const std::string& p : path_) path += p + ".";
+    flat.emplace_back(path + key, value);
+  }
+  static std::string Quote(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  }
+  template <class T>
+  static std::string Format(const T& value) {
+    if constexpr (std::is_same_v<T, std::string>) {
+      return Quote(value);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return value ? "true" : "false";
+    } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
+      return std::to_string(value);
+    } else if constexpr (std::is_same_v<T, double>) {
+      return FormatNumber(value);
+    } else if constexpr (std::is_same_v<T, Eigen::Matrix3d>) {
+      std::string out = "[";
+      for (int r = 0; r < 3; ++r) {
+        out += (r ? ", [" : "[");
+        for (int c = 0; c < 3; ++c) out += (c ? ", " : "") + FormatNumber(value(r, c));
+        out += "]";
+      }
+      return out + "]";
+    } else {
+      std::string out = "[";
+      for (Eigen::Index i = 0; i < value.size(); ++i) out += (i ? ", " : "") + FormatNumber(value[i]);
+      return out + "]";
+    }
+  }
+
+  std::vector<std::string> path_;
+  int extra_indent_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------
+// Validator: the loader's checks on a scenario made in code.
+
+class Validator {
+ public:
+  void Group(const char* key, const std::function<void()>& f) {
+    path_.push_back(key);
+    f();
+    path_.pop_back();
+  }
+  template <class T>
+  void Value(const char* key, const T& value, const Check& check = {}) {
+    if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, bool>) {
+      return;
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      Report(key, CheckNumber(static_cast<double>(value), check));
+    } else {
+      if (check.size > 0 && value.size() != check.size) {
+        Report(key, "must have " + std::to_string(check.size) + " entries, got " + std::to_string(value.size()));
+      }
+      for (Eigen::Index i = 0; i < value.size(); ++i) Report(key, CheckNumber(value.data()[i], check));
+    }
+  }
+  void Choice(const char* key, const std::string& value, const std::vector<std::string>& allowed) {
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+      Report(key, "must be one of " + JoinNames(allowed) + ", got '" + value + "'");
+    }
+  }
+  template <class E>
+  void Enum(const char*, const E&, const EnumNames<E>&) {}
+  void OptionalVector(const char* key, const std::optional<manipulator::Vector6d>& value, const char*) {
+    if (value) Value(key, *value, Finite());
+  }
+  void Motors(actuators::DcMotorParameters& m) {
+    Value("R", m.R, Sized(Positive(), 6));
+    Value("L", m.L, Sized(Positive(), 6));
+    Value("K_t", m.K_t, Sized(Positive(), 6));
+    Value("V_max", m.V_max, Sized(Positive(), 6));
+    Value("K_v", m.K_v, Sized(Positive(), 6));
+  }
+  void Segments(const char*, std::vector<trajectories::Segment>&) {}  // OperationalTrajectory checks them
+
+ private:
+  void Report(const char* key, const std::string& problem) {
+    if (problem.empty()) return;
+    std::string path;
+    for (const std::string& p : path_) path += p + ".";
+    throw std::invalid_argument("scenario: " + path + key + ": " + problem);
+  }
+  std::vector<std::string> path_;
+};
+
+}  // namespace
+
+Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name, const Scenario& base,
+                           const ScenarioYamlOptions& options) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw std::invalid_argument(file_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  Scenario scenario = base;
+  Loader loader(root, file_name, options.require_every_key);
+  loader.CheckRoot();
+  VisitScenario(loader, scenario);
+  loader.FinishRoot();
+  try {
+    ValidateScenario(scenario);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(file_name + ": " + e.what());
+  }
+  return scenario;
+}
+
+Scenario LoadScenarioFile(const std::string& path, const Scenario& base, const ScenarioYamlOptions& options) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the scenario file '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ParseScenarioYaml(buffer.str(), std::filesystem::path(path).filename().string(), base, options);
+}
+
+std::string ScenarioToYaml(const Scenario& scenario) {
+  Scenario copy = scenario;
+  Writer writer;
+  writer.text << "# rled scenario (MODEL.md §4 describes the paper's reference run)\n";
+  VisitScenario(writer, copy);
+  return writer.text.str();
+}
+
+void SaveScenarioFile(const Scenario& scenario, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << ScenarioToYaml(scenario);
+    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::vector<std::pair<std::string, std::string>> FlattenScenario(const Scenario& scenario) {
+  Scenario copy = scenario;
+  Writer writer;
+  VisitScenario(writer, copy);
+  return writer.flat;
+}
+
+void ValidateScenario(const Scenario& scenario) {
+  Scenario copy = scenario;
+  Validator validator;
+  VisitScenario(validator, copy);
+  if (!(scenario.steady_from_s < scenario.duration_s)) {
+    throw std::invalid_argument("scenario: steady_from_s: must be below duration_s = " +
+                                FormatNumber(scenario.duration_s) + ", got " + FormatNumber(scenario.steady_from_s));
+  }
+  for (const DisturbanceSpec* d : {&scenario.arm_disturbance, &scenario.motor_disturbance}) {
+    if (d->noise && !(d->noise_options.f_min_hz < d->noise_options.f_max_hz)) {
+      throw std::invalid_argument("scenario: disturbances noise: f_min_hz must be below f_max_hz");
+    }
+  }
+  if (scenario.trajectory.kind == "segments" && scenario.trajectory.segments.empty()) {
+    throw std::invalid_argument("scenario: trajectory.segments: kind 'segments' needs at least one segment");
+  }
+}
+
+}  // namespace rled::diagrams

@@ -1,0 +1,43 @@
+#pragma once
+/// Scenario files (YAML, yaml-cpp). A file changes any part of a base scenario (by default
+/// PaperScenario(), MODEL.md §4); keys it leaves out keep the base's values. The paper's
+/// scenario is the embedded default (PaperScenario()) and is shipped, spelled out in
+/// full, as diagrams/scenarios/paper.yaml (a test checks that the two are equal).
+///
+/// Errors are std::invalid_argument of the form "<file>:<line>: <key path>: <what>", e.g.
+///   paper.yaml:12: controller.phi: must be positive, got -1
+///   my.yaml:3: controller.lamda: unknown key (known: law, use_reference_jerk, lambda, ...)
+///   my.yaml:7: duration_s: must be a number, got 'long'
+///   my.yaml:9: controller.gamma: missing value
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rled/diagrams/scenario.h"
+
+namespace rled::diagrams {
+
+struct ScenarioYamlOptions {
+  /// Every key must be present (no value comes from the base): a check that a file
+  /// describes a scenario completely, as diagrams/scenarios/paper.yaml does.
+  bool require_every_key = false;
+};
+
+/// Parses YAML `text`; `file_name` is used in messages only.
+Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name = "<scenario>",
+                           const Scenario& base = PaperScenario(), const ScenarioYamlOptions& options = {});
+/// Reads and parses the file at `path` (its file name appears in messages).
+Scenario LoadScenarioFile(const std::string& path, const Scenario& base = PaperScenario(),
+                          const ScenarioYamlOptions& options = {});
+
+/// The scenario as YAML, every key written, every number in the shortest form that reads
+/// back to the same double: ParseScenarioYaml(ScenarioToYaml(s)) == s.
+std::string ScenarioToYaml(const Scenario& scenario);
+/// Writes ScenarioToYaml() to `path` atomically (path.tmp, then renamed).
+void SaveScenarioFile(const Scenario& scenario, const std::string& path);
+
+/// (key path, exact value text) of every field, in file order; for ScenarioDifferences.
+std::vector<std::pair<std::string, std::string>> FlattenScenario(const Scenario& scenario);
+
+}  // namespace rled::diagrams

@@ -1,0 +1,84 @@
+# The paper's reference run (MODEL.md §4), spelled out in full. This is exactly
+# rled::diagrams::PaperScenario(), the default of `rled simulate` (a test checks that
+# the two are equal). A scenario file may give only the keys it changes: every other
+# value comes from this scenario.
+name: paper
+
+robot:
+  model: paper            # the 6-DOF arm of MODEL.md §1–2 (DH table, cylinder links)
+
+motors:                   # MODEL.md §2's table, one entry per joint [paper]
+  R: [2, 2, 1.4, 0.07, 0.07, 0.07]                       # Ω
+  L: [1.5e-3, 1.5e-3, 1.8e-3, 0.06e-3, 0.06e-3, 0.06e-3]  # H
+  K_t: [33, 33, 15, 2.9, 2.9, 2.9]                       # N·m/A
+  K_v_per_rpm: [3.8, 3.8, 1.7, 0.34, 0.34, 0.34]         # V/rpm (or K_v in V·s/rad)
+  V_max: [100, 100, 100, 24, 24, 24]                     # V, reported against, not enforced
+
+disturbances:             # MODEL.md §4 [paper]: amplitude ⊙ sin(frequency · t)
+  w_R:                    # joint torque, N·m
+    amplitude: [1, 1, 1, 1, 1, 1]
+    frequency: 10         # rad/s
+    noise:                # optional band-limited noise added to it
+      enabled: false
+      rms: [0, 0, 0, 0, 0, 0]
+      f_min_hz: 0.1
+      f_max_hz: 10
+      num_components: 64
+      seed: 0
+  w_A:                    # armature voltage, V
+    amplitude: [1, 1, 1, 1, 1, 1]
+    frequency: 5
+    noise:
+      enabled: false
+      rms: [0, 0, 0, 0, 0, 0]
+      f_min_hz: 0.1
+      f_max_hz: 10
+      num_components: 64
+      seed: 0
+
+trajectory:
+  # paper: MODEL.md §4's path (line, full circle, line, hold; 8 s). Or kind: segments
+  # with a list of {line: {...}}, {arc: {...}}, {hold: {...}} (see docs/reproduction.md).
+  kind: paper
+  start_time: 0
+  segments: []
+
+ik:
+  solution: 2             # MODEL.md §1 numbering; the paper tracks solution 2
+  unwrap_period_s: 0.1    # how often the IK block moves its 2π-branch reference (s)
+
+controller:               # (55) with update law (52) [paper]
+  law: asmc-boundary-layer   # smc | asmc | asmc-boundary-layer
+  use_reference_jerk: false  # false: jerk-free law, no q⃛_d
+  lambda: 10                 # 1/s
+  phi: 0.01                  # boundary layer Φ
+  gamma: 1.0e4               # adaptation gain γ
+  beta: 0                    # fixed gain (law smc only)
+  beta_hat_initial: 0
+  model: back-emf-consistent # none | back-emf-consistent | back-emf-literal | full
+  input_matrix_error_amplitude: 0.4   # B^3 = (1 + 0.4 sin 10t) B3
+  input_matrix_error_frequency: 10    # rad/s
+  clip_voltage: false        # not clipped in the reference run
+  sample_period: 0           # 0: continuous-time law
+
+initial:
+  q: ik                   # ik: IK solution `ik.solution` of the initial pose; or 6 angles (rad)
+  qdot: [0, 0, 0, 0, 0, 0]
+  current: [0, 0, 0, 0, 0, 0]
+
+integrator:               # the plant is stiff (MODEL.md §5): an implicit method
+  name: cvode-bdf         # euler | rk4 | dopri54 | cvode-bdf | cvode-adams
+  step_size: 1.0e-3       # s, euler and rk4 only
+  relative_tolerance: 1.0e-6
+  absolute_tolerance: 1.0e-9
+  max_step: 0             # 0: unlimited
+  initial_step: 0         # 0: automatic
+
+duration_s: 8
+log_period_s: 1.0e-3      # 0: a sample after every integrator step
+steady_from_s: 3          # the steady window for the error metrics starts here
+max_joint_speed: 100      # rad/s: divergence guard of the arm
+
+output:
+  directory: out
+  figures: true

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "rled/framework/leaf_system.h"
+#include "rled/systems/manipulator/chain.h"
+#include "rled/systems/manipulator/rnea.h"
+#include "rled/systems/manipulator/types.h"
+
+namespace rled::manipulator {
+
+/// Settings of ArmDynamics.
+struct ArmDynamicsOptions {
+  /// Whether the viscous friction D q̇ of the chain's joints acts (MODEL.md §2: it does).
+  Friction friction = Friction::kIncluded;
+  /// Divergence guard: after every accepted integration step, |q̇_j| above this (rad/s)
+  /// stops the run with an rled::SimulationError naming the joint and the time. The
+  /// paper's path needs under 1.3 rad/s and the wrist motors' no-load speed at V_max is
+  /// 7.4 rad/s; 100 rad/s (~950 rpm at the joint) is far beyond anything physical, so
+  /// only a run that is diverging meets it. Infinity disables the guard.
+  double max_joint_speed = 100.0;
+};
+
+/// The rigid-link arm (MODEL.md §2): M(q) q̈ + C(q, q̇) q̇ + g(q) + D q̇ + w_R = τ, i.e.
+///   q̈ = M⁻¹ (τ − C q̇ − g − D q̇ − w_R),
+/// with M including the rotor inertias on its diagonal (the chain's rotor_inertia).
+///
+///              ┌──────────────────┐
+///   tau  ───▶  │                  │ ───▶ q      (depends on state only)
+///              │   ArmDynamics    │ ───▶ qdot   (depends on state only)
+///   w_R  ───▶  │  state: q, q̇     │ ───▶ qddot  (direct feedthrough from tau and w_R)
+///              └──────────────────┘
+///
+/// Ports, each of num_joints() entries, in this order:
+///   inputs  0 "tau"   joint torque (N·m), from the motors (K_t i)
+///           1 "w_R"   joint torque disturbance (N·m), MODEL.md §4: [1 … 1]ᵀ sin 10t
+///   outputs 0 "q"     joint angles (rad)
+///           1 "qdot"  joint velocities (rad/s)
+///           2 "qddot" joint accelerations (rad/s²), the same q̈ as the state derivative
+/// State: [q; q̇], named "q_1" … "q_n", "qdot_1" … "qdot_n" (1-based as in MODEL.md).
+///
+/// q̈ is computed by manipulator::ForwardDynamics (RNEA for the bias, CRBA, Cholesky) in a
+/// Workspace that is a record of the context, so that one block serves many contexts
+/// (threads) at once; an evaluation allocates nothing.
+class ArmDynamics final : public LeafSystem {
+ public:
+  /// `chain` is copied. q(0) = `initial_q`, q̇(0) = `initial_qdot` (empty: zeros; else
+  /// num_joints() finite entries). Throws std::invalid_argument naming the block.
+  ArmDynamics(std::string name, Chain chain, const Eigen::VectorXd& initial_q = {},
+              const Eigen::VectorXd& initial_qdot = {}, ArmDynamicsOptions options = {});
+
+  int num_joints() const { return chain_.num_joints(); }
+  const Chain& chain() const { return chain_; }
+  const ArmDynamicsOptions& options() const { return options_; }
+
+  const InputPort& get_torque_input_port() const { return get_input_port(0); }
+  const InputPort& get_disturbance_input_port() const { return get_input_port(1); }
+  const OutputPort& get_q_output_port() const { return get_output_port(0); }
+  const OutputPort& get_qdot_output_port() const { return get_output_port(1); }
+  const OutputPort& get_qddot_output_port() const { return get_output_port(2); }
+
+  /// Sets q and q̇ in `context` (this block's context).
+  void SetState(Context* context, const Eigen::Ref<const Eigen::VectorXd>& q,
+                const Eigen::Ref<const Eigen::VectorXd>& qdot) const;
+
+  /// Kinetic energy ½ q̇ᵀ M(q) q̇ (J) in `context` (this block's context).
+  double CalcKineticEnergy(const Context& context) const;
+  /// Potential energy of gravity −Σ m_i gᵀ c_i (J, zero at the base height) in `context`.
+  double CalcPotentialEnergy(const Context& context) const;
+
+ private:
+  void CalcQ(const Context& context, Eigen::Ref<Eigen::VectorXd> q) const;
+  void CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> qdot) const;
+  void CalcQddot(const Context& context, Eigen::Ref<Eigen::VectorXd> qddot) const;
+  void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override;
+  void CheckSpeed(const Context& context) const;
+  // q̈ at the context's state and inputs, into the context's workspace.
+  const JointVectord& EvalAcceleration(const Context& context) const;
+
+  Chain chain_;
+  ArmDynamicsOptions options_;
+  int workspace_record_ = -1;
+};
+
+}  // namespace rled::manipulator

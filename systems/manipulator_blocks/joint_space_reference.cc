@@ -1,0 +1,168 @@
+#include "rled/systems/manipulator_blocks/joint_space_reference.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "rled/framework/error.h"
+#include "rled/systems/manipulator/workspace.h"
+
+namespace rled::manipulator {
+
+// What one evaluation computed, and for which (t, inputs, discrete state).
+struct JointSpaceReference::Cache {
+  static constexpr int kKeySize = 1 + 3 + 9 + 6 + 6 + 6 + 7;
+  explicit Cache(const Chain& chain) : ws(chain) {}
+  bool valid = false;
+  Eigen::Matrix<double, kKeySize, 1> key = Eigen::Matrix<double, kKeySize, 1>::Zero();
+  Workspace<double> ws;
+  Vector6d q = Vector6d::Zero();
+  JointSpaceMotion motion;
+};
+
+JointSpaceReference::JointSpaceReference(std::string name, Chain chain, GeometricInverseKinematics ik,
+                                         JointSpaceReferenceOptions options)
+    : LeafSystem(std::move(name)), chain_(std::move(chain)), ik_(std::move(ik)), options_(std::move(options)) {
+  const std::string who = "JointSpaceReference '" + get_name() + "'";
+  if (chain_.num_joints() != 6) {
+    throw std::invalid_argument(who + ": the chain has " + std::to_string(chain_.num_joints()) +
+                                " joints; the geometric IK and J⁻¹ need 6");
+  }
+  if (options_.solution_number < 1 || options_.solution_number > 8) {
+    throw std::invalid_argument(who + ": solution_number must be 1..8, got " +
+                                std::to_string(options_.solution_number));
+  }
+  if (!(options_.unwrap_period > 0) || !std::isfinite(options_.unwrap_period)) {
+    throw std::invalid_argument(who + ": unwrap_period must be positive and finite, got " +
+                                std::to_string(options_.unwrap_period));
+  }
+  if (options_.initial_reference && !options_.initial_reference->allFinite()) {
+    throw std::invalid_argument(who + ": initial_reference is not finite");
+  }
+  DeclareInputPort("position", 3);
+  DeclareInputPort("rotation", 9);
+  DeclareInputPort("twist", 6);
+  DeclareInputPort("acceleration", 6);
+  if (options_.with_jerk) DeclareInputPort("jerk", 6);
+  DeclareOutputPort("q_d", 6, &JointSpaceReference::CalcQ);
+  DeclareOutputPort("qdot_d", 6, &JointSpaceReference::CalcQdot);
+  DeclareOutputPort("qddot_d", 6, &JointSpaceReference::CalcQddot);
+  DeclareOutputPort("qdddot_d", 6, &JointSpaceReference::CalcQdddot);
+  Eigen::VectorXd reference = Eigen::VectorXd::Zero(7);
+  if (options_.initial_reference) {
+    reference[0] = 1.0;
+    reference.tail(6) = *options_.initial_reference;
+  }
+  DeclareDiscreteState(reference);
+  DeclarePeriodicDiscreteUpdate(options_.unwrap_period, 0.0, &JointSpaceReference::UpdateReference);
+  cache_record_ = DeclareRecord(Cache(chain_));
+}
+
+void JointSpaceReference::Fail(const Context& context, const std::string& cause) const {
+  std::ostringstream message;
+  message << "JointSpaceReference '" << GetPath() << "' at t = " << context.get_time() << " s: " << cause;
+  throw SimulationError(message.str(), context.get_time(), GetPath());
+}
+
+const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& context) const {
+  Cache& cache = context.get_mutable_record<Cache>(cache_record_);
+  const Eigen::VectorXd& position = get_input_port(kPositionInput).Eval(context);
+  const Eigen::VectorXd& rotation = get_input_port(kRotationInput).Eval(context);
+  const Eigen::VectorXd& twist = get_input_port(kTwistInput).Eval(context);
+  const Eigen::VectorXd& acceleration = get_input_port(kAccelerationInput).Eval(context);
+  const auto reference = context.get_discrete_state();
+  Eigen::Matrix<double, Cache::kKeySize, 1> key;
+  key[0] = context.get_time();
+  key.segment<3>(1) = position;
+  key.segment<9>(4) = rotation;
+  key.segment<6>(13) = twist;
+  key.segment<6>(19) = acceleration;
+  if (options_.with_jerk) {
+    key.segment<6>(25) = get_input_port(kJerkInput).Eval(context);
+  } else {
+    key.segment<6>(25).setZero();
+  }
+  key.segment<7>(31) = reference;
+  if (cache.valid && key == cache.key) return cache;
+  cache.valid = false;
+
+  // q_d: the tracked geometric IK solution (MODEL.md §1), each joint on the 2π branch
+  // nearest the reference.
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Map<const Eigen::Matrix3d>(rotation.data());
+  pose.translation() = position;
+  const IkResult ik = ik_.Solve(pose);
+  if (ik.status != IkStatus::kSolved || !ik.has_solution(options_.solution_number)) {
+    Fail(context, "the desired pose has no usable IK solution " + std::to_string(options_.solution_number) + " (" +
+                      std::string(ToString(ik.status)) + ": " + ik.reason() + ")");
+  }
+  const Vector6d& solution = ik.solutions[static_cast<size_t>(options_.solution_number - 1)];
+  if (reference[0] != 0.0) {
+    for (int j = 0; j < 6; ++j) cache.q[j] = reference[1 + j] + WrapAngle(solution[j] - reference[1 + j]);
+  } else {
+    cache.q = solution;
+  }
+
+  // q̇_d, q̈_d (and q⃛_d) from J, J̇ (and J̈) at q_d (MODEL.md §1).
+  try {
+    const Vector6d twist6 = twist;
+    const Vector6d acceleration6 = acceleration;
+    if (options_.with_jerk) {
+      const Vector6d jerk6 = key.segment<6>(25);
+      cache.motion = OperationalToJointSpace(chain_, cache.ws, cache.q, twist6, acceleration6, jerk6,
+                                             options_.conversion);
+    } else {
+      cache.motion = OperationalToJointSpace(chain_, cache.ws, cache.q, twist6, acceleration6, std::nullopt,
+                                             options_.conversion);
+    }
+  } catch (const IllConditionedJacobianError& e) {
+    std::ostringstream cause;
+    cause << "the Jacobian at q_d is ill-conditioned (condition number " << e.condition_number() << " > "
+          << options_.conversion.max_condition_number << "): " << e.what();
+    Fail(context, cause.str());
+  }
+  cache.key = key;
+  cache.valid = true;
+  return cache;
+}
+
+void JointSpaceReference::CalcQ(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
+  y = Evaluate(context).q;
+}
+
+void JointSpaceReference::CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
+  y = Evaluate(context).motion.velocity;
+}
+
+void JointSpaceReference::CalcQddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
+  y = Evaluate(context).motion.acceleration;
+}
+
+void JointSpaceReference::CalcQdddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
+  if (options_.with_jerk) {
+    y = Evaluate(context).motion.jerk;
+  } else {
+    y.setZero();
+  }
+}
+
+void JointSpaceReference::UpdateReference(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
+  const Cache& cache = Evaluate(context);
+  if (next[0] != 0.0) {
+    for (int j = 0; j < 6; ++j) {
+      const double move = std::abs(cache.q[j] - next[1 + j]);
+      if (move >= std::numbers::pi / 2) {
+        std::ostringstream cause;
+        cause << "joint " << (j + 1) << " of q_d moved by " << move << " rad within one unwrap period of "
+              << options_.unwrap_period << " s (at most pi/2 is safe): shorten unwrap_period";
+        Fail(context, cause.str());
+      }
+    }
+  }
+  next[0] = 1.0;
+  next.tail(6) = cache.q;
+}
+
+}  // namespace rled::manipulator

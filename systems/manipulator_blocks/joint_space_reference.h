@@ -1,0 +1,94 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "rled/framework/leaf_system.h"
+#include "rled/systems/manipulator/chain.h"
+#include "rled/systems/manipulator/inverse_kinematics.h"
+#include "rled/systems/manipulator/operational_space.h"
+#include "rled/systems/manipulator/types.h"
+
+namespace rled::manipulator {
+
+/// Settings of JointSpaceReference.
+struct JointSpaceReferenceOptions {
+  /// The IK solution tracked along the path, 1..8 (MODEL.md §1; the paper tracks 2).
+  int solution_number = 2;
+  /// Compute q⃛_d = J⁻¹ (x⃛_d − 2 J̇ q̈_d − J̈ q̇_d) from a "jerk" input. false: the block has
+  /// no "jerk" input, "qdddot_d" is zero and J̈ is never computed (the jerk-free laws
+  /// (54)/(55) of MODEL.md §3).
+  bool with_jerk = false;
+  /// Period (s) of the discrete update that moves the unwrapping reference to the
+  /// current q_d. Between two updates every joint of q_d must move by less than π
+  /// (checked: an update that sees a move of π/2 or more throws).
+  double unwrap_period = 1e-3;
+  /// The unwrapping reference at t = 0, e.g. the arm's q(0). Empty: the first solution
+  /// found is used wrapped to (−π, π].
+  std::optional<Vector6d> initial_reference;
+  /// The condition number of J above which the conversion fails (MODEL.md §1 inverts J).
+  OperationalToJointOptions conversion;
+};
+
+/// The desired joint motion from the desired tool motion (MODEL.md §1): the paper's
+/// geometric IK with a fixed solution number for q_d, and the operational-to-joint
+/// relations for its derivatives,
+///   q̇_d = J⁻¹ ẋ_d,   q̈_d = J⁻¹ (ẍ_d − J̇ q̇_d),   q⃛_d = J⁻¹ (x⃛_d − 2 J̇ q̈_d − J̈ q̇_d).
+///
+///                    ┌─────────────────────────┐
+///   position     ──▶ │                         │ ──▶ q_d
+///   rotation     ──▶ │                         │ ──▶ qdot_d
+///   twist        ──▶ │   JointSpaceReference   │ ──▶ qddot_d
+///   acceleration ──▶ │ discrete state: q_ref   │ ──▶ qdddot_d   (zero without jerk)
+///   jerk         ──▶ │  (with_jerk only)       │
+///                    └─────────────────────────┘
+///          (every output depends directly on the inputs)
+///
+/// Inputs are the outputs of trajectories::OperationalTrajectorySource: position (3, m),
+/// rotation (9, column-major), twist [ṗ; ω] (6), acceleration (6), jerk (6).
+///
+/// Branch continuity: IK returns angles in (−π, π]; each joint of q_d is the 2π branch of
+/// the tracked solution nearest the reference q_ref, a discrete state that a periodic
+/// update (every `unwrap_period`) moves to the current q_d. The outputs are thus a
+/// function of (t, inputs, discrete state) only, not of the order in which an integrator
+/// evaluates trial times. Discrete state: [has_reference (0/1), q_ref (6)].
+///
+/// Failures are rled::SimulationError with the time, the cause and the block path: the
+/// tracked solution does not exist (IkResult::reason(): unreachable, or the wrist centre on
+/// the base axis), the wrist is singular, or J is too ill-conditioned (its condition number).
+///
+/// The results for one (t, inputs, q_ref) are kept in a per-context record, so the four
+/// outputs cost one IK and one conversion; nothing is allocated per evaluation.
+class JointSpaceReference final : public LeafSystem {
+ public:
+  /// `chain` (6 joints) and `ik` describe the same arm (e.g. paper_arm::MakeChain() and
+  /// paper_arm::MakeInverseKinematics()). Throws std::invalid_argument naming the block.
+  JointSpaceReference(std::string name, Chain chain, GeometricInverseKinematics ik,
+                      JointSpaceReferenceOptions options = {});
+
+  const JointSpaceReferenceOptions& options() const { return options_; }
+  const Chain& chain() const { return chain_; }
+
+  static constexpr int kPositionInput = 0, kRotationInput = 1, kTwistInput = 2, kAccelerationInput = 3,
+                       kJerkInput = 4;
+  static constexpr int kQOutput = 0, kQdotOutput = 1, kQddotOutput = 2, kQdddotOutput = 3;
+
+ private:
+  struct Cache;
+  void CalcQ(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
+  void CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
+  void CalcQddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
+  void CalcQdddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
+  void UpdateReference(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const;
+  const Cache& Evaluate(const Context& context) const;
+  [[noreturn]] void Fail(const Context& context, const std::string& cause) const;
+
+  Chain chain_;
+  GeometricInverseKinematics ik_;
+  JointSpaceReferenceOptions options_;
+  int cache_record_ = -1;
+};
+
+}  // namespace rled::manipulator

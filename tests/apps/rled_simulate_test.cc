@@ -1,0 +1,107 @@
+// `rled simulate` and `rled diagram` end to end: the built binary, as a user runs it.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "rled/framework/primitives/vector_log.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  const char* base = std::getenv("RLED_TEST_TMPDIR");
+  fs::path dir = fs::path(base ? base : "/tmp") / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs `arguments` through the shell; returns the exit status and fills `output` with
+// stdout and stderr.
+int RunRled(const std::string& arguments, std::string* output) {
+  const std::string command = std::string(RLED_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string text;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
+  const int status = pclose(pipe);
+  *output = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void WriteFile(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(RledSimulateTest, ShortPaperRunWritesCsvJsonAndFigures) {
+  const fs::path dir = TempDir("simulate_ok");
+  std::string output;
+  ASSERT_EQ(RunRled("simulate --duration 0.6 --out " + dir.string(), &output), 0) << output;
+  EXPECT_THAT(output, ::testing::HasSubstr("reaching time"));
+  const rled::VectorLog log = rled::VectorLog::ReadCsv((dir / "timeseries.csv").string());
+  EXPECT_GE(log.num_samples(), 600);
+  EXPECT_TRUE(log.data().allFinite());
+  for (const char* column : {"q_1", "q_d_6", "e_3", "s_2", "beta_hat", "v_4", "i_5", "position_error_mm",
+                             "x_axis_error", "z_axis_error"}) {
+    EXPECT_THAT(log.column_names(), ::testing::Contains(column));
+  }
+  std::ifstream json_file(dir / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  for (const char* key : {"reaching_time_s", "max_s_inf_after_reaching", "beta_hat_final",
+                          "beta_hat_change_after_reaching", "max_e_inf_steady_rad", "max_position_error_steady_mm",
+                          "max_orientation_error_steady", "peak_voltage_V", "voltage_limit_V", "chattering_index",
+                          "wall_time_s", "realtime_factor", "integrator"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(summary["integrator"]["name"], "cvode-bdf");
+  EXPECT_EQ(summary["peak_voltage_V"].size(), 6u);
+  EXPECT_TRUE(summary["ok"].get<bool>());
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    for (const char* png : {"joint_errors.png", "position_error.png", "orientation_errors.png",
+                            "sliding_variables.png", "beta_hat.png", "voltages.png", "path_3d.png"}) {
+      EXPECT_TRUE(fs::exists(dir / png) && fs::file_size(dir / png) > 1000) << png;
+    }
+  }
+  EXPECT_TRUE(fs::exists(dir / "scenario.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "timeseries.csv.tmp"));
+}
+
+TEST(RledSimulateTest, FailingRunLeavesItsPartialCsvAndExitsNonZero) {
+  const fs::path dir = TempDir("simulate_fail");
+  WriteFile(dir / "literal.yaml", "name: literal\ncontroller:\n  model: back-emf-literal\nduration_s: 1.5\n"
+                                  "steady_from_s: 1\n");
+  std::string output;
+  const int status = RunRled("simulate " + (dir / "literal.yaml").string() + " --no-figures --out " + (dir / "out").string(),
+                         &output);
+  EXPECT_NE(status, 0) << output;
+  EXPECT_THAT(output, ::testing::MatchesRegex("(.|\n)*error: the simulation failed at t = [0-9.]+ s: .*joint [1-6](.|\n)*"));
+  const rled::VectorLog log = rled::VectorLog::ReadCsv((dir / "out" / "timeseries.csv").string());
+  EXPECT_GT(log.num_samples(), 100);
+  EXPECT_LT(log.times().back(), 1.0);
+  EXPECT_TRUE(log.data().allFinite());
+}
+
+TEST(RledSimulateTest, BadScenarioFileIsAnErrorWithFileLineAndKey) {
+  const fs::path dir = TempDir("simulate_bad");
+  WriteFile(dir / "bad.yaml", "name: bad\ncontroller:\n  phi: -1\n");
+  std::string output;
+  EXPECT_NE(RunRled("simulate " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string(), &output), 0);
+  EXPECT_THAT(output, ::testing::HasSubstr("bad.yaml:3: controller.phi: must be positive, got -1"));
+}
+
+TEST(RledDiagramTest, PrintsTheReferenceDiagramAsGraphviz) {
+  std::string output;
+  ASSERT_EQ(RunRled("diagram", &output), 0) << output;
+  EXPECT_THAT(output, ::testing::HasSubstr("digraph"));
+  for (const char* name : {"trajectory", "inverse_kinematics", "controller", "motors", "arm", "logger"}) {
+    EXPECT_THAT(output, ::testing::HasSubstr(name));
+  }
+}
+
+}  // namespace

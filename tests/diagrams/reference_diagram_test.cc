@@ -1,0 +1,68 @@
+#include "rled/diagrams/reference_diagram.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/paper_arm.h"
+#include "rled/systems/manipulator/workspace.h"
+
+namespace rled::diagrams {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(ReferenceDiagramTest, BuildsThePapersLoopWithoutAnAlgebraicLoop) {
+  const ReferenceDiagram built = BuildReferenceDiagram(PaperScenario());  // Build() rejects algebraic loops
+  const Diagram& d = *built.diagram;
+  for (const char* name : {"trajectory", "inverse_kinematics", "controller", "motors", "arm", "w_R", "w_A", "signals",
+                           "logger"}) {
+    EXPECT_NO_THROW(d.GetSubsystemByName(name)) << name;
+  }
+  // State: q, q̇ (12), i (6), β̂ (1).
+  EXPECT_EQ(d.num_continuous_states(), 19);
+  EXPECT_EQ(built.arm->GetPath(), "rled/arm");
+}
+
+TEST(ReferenceDiagramTest, GraphvizShowsEveryBlockAndTheWires) {
+  const std::string dot = BuildReferenceDiagram(PaperScenario()).diagram->GetGraphvizString();
+  for (const char* name : {"trajectory", "inverse_kinematics", "controller", "motors", "arm", "w_R", "w_A", "logger"}) {
+    EXPECT_THAT(dot, HasSubstr(name));
+  }
+  EXPECT_THAT(dot, HasSubstr("digraph"));
+  EXPECT_THAT(dot, HasSubstr("qddot"));
+  EXPECT_THAT(dot, HasSubstr("tau"));
+}
+
+TEST(ReferenceDiagramTest, InitialStateIsIkSolutionTwoOfTheInitialPose) {
+  const ReferenceDiagram built = BuildReferenceDiagram(PaperScenario());
+  const manipulator::Chain chain = manipulator::paper_arm::MakeChain();
+  manipulator::Workspace<double> ws(chain);
+  const Eigen::Isometry3d pose = manipulator::ToolPose(chain, ws, built.initial_q);
+  EXPECT_LT((pose.translation() - Eigen::Vector3d(0.45, -0.15, 0.30)).norm(), 1e-12);  // MODEL.md §4 p0
+  auto context = built.diagram->CreateDefaultContext();
+  const auto x = built.diagram->GetSubsystemContext(*built.arm, *context).get_continuous_state();
+  EXPECT_EQ(Eigen::VectorXd(x.head(6)), Eigen::VectorXd(built.initial_q));
+  EXPECT_EQ(Eigen::VectorXd(x.tail(6)), Eigen::VectorXd::Zero(6));
+}
+
+TEST(ReferenceDiagramTest, JerkAndNoiseOptionsAddTheirWires) {
+  Scenario s = PaperScenario();
+  s.controller.use_reference_jerk = true;
+  s.arm_disturbance.noise = true;
+  s.arm_disturbance.noise_options.rms = Eigen::VectorXd::Constant(6, 0.1);
+  const ReferenceDiagram built = BuildReferenceDiagram(s);
+  EXPECT_TRUE(built.inverse_kinematics->HasInputPort("jerk"));
+  EXPECT_NO_THROW(built.diagram->GetSubsystemByName("w_R_noise"));
+  EXPECT_NO_THROW(built.diagram->GetSubsystemByName("w_R_total"));
+}
+
+TEST(ReferenceDiagramTest, BadScenarioIsRejected) {
+  Scenario s = PaperScenario();
+  s.robot.model = "puma";
+  EXPECT_THAT([&] { BuildReferenceDiagram(s); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("robot.model: must be one of paper")));
+}
+
+}  // namespace
+}  // namespace rled::diagrams

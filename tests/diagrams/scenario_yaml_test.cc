@@ -1,0 +1,140 @@
+#include "rled/diagrams/scenario_yaml.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace rled::diagrams {
+namespace {
+
+using ::testing::MatchesRegex;
+using ::testing::ThrowsMessage;
+
+const std::string kPaperYaml = std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios/paper.yaml";
+
+std::string JoinLines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
+
+TEST(ScenarioYamlTest, ShippedPaperFileIsPaperScenarioExactlyAndComplete) {
+  // require_every_key: every value comes from the file, none from the base.
+  ScenarioYamlOptions strict;
+  strict.require_every_key = true;
+  const Scenario from_file = LoadScenarioFile(kPaperYaml, Scenario{}, strict);
+  EXPECT_TRUE(from_file == PaperScenario()) << JoinLines(ScenarioDifferences(from_file, PaperScenario()));
+}
+
+TEST(ScenarioYamlTest, PaperScenarioIsModelSection4) {
+  const Scenario s = PaperScenario();
+  EXPECT_EQ(s.controller.law, controllers::SlidingModeLaw::kAsmcBoundaryLayer);
+  EXPECT_FALSE(s.controller.use_reference_jerk);
+  EXPECT_EQ(s.controller.lambda, 10.0);
+  EXPECT_EQ(s.controller.phi, 0.01);
+  EXPECT_EQ(s.controller.gamma, 1e4);
+  EXPECT_EQ(s.controller.beta_hat_initial, 0.0);
+  EXPECT_EQ(s.controller.model, controllers::ControllerModel::kBackEmfConsistent);
+  EXPECT_EQ(s.controller.input_matrix_error_amplitude, 0.4);
+  EXPECT_FALSE(s.controller.clip_voltage);
+  EXPECT_EQ(s.arm_disturbance.frequency, 10.0);
+  EXPECT_EQ(s.motor_disturbance.frequency, 5.0);
+  EXPECT_EQ(s.arm_disturbance.amplitude, Eigen::VectorXd::Ones(6));
+  EXPECT_EQ(s.ik_solution, 2);
+  EXPECT_FALSE(s.initial.q.has_value());
+  EXPECT_EQ(s.duration_s, 8.0);
+  EXPECT_EQ(s.steady_from_s, 3.0);
+  EXPECT_EQ(s.integrator, "cvode-bdf");
+}
+
+TEST(ScenarioYamlTest, SaveThenLoadIsTheIdentity) {
+  Scenario s = PaperScenario();
+  s.controller.phi = 0.0123456789012345;
+  s.controller.model = controllers::ControllerModel::kBackEmfLiteral;
+  s.initial.q = manipulator::Vector6d::Constant(0.1 / 3);
+  s.arm_disturbance.noise = true;
+  s.arm_disturbance.noise_options.rms = Eigen::VectorXd::Constant(6, 0.2);
+  s.arm_disturbance.noise_options.seed = 12345678901234ull;
+  s.trajectory.kind = "segments";
+  s.trajectory.segments = trajectories::PaperTrajectory().segments();
+  s.output.directory = "out/with \"quotes\"";
+  const Scenario back = ParseScenarioYaml(ScenarioToYaml(s), "saved.yaml", Scenario{}, {.require_every_key = true});
+  EXPECT_TRUE(back == s) << JoinLines(ScenarioDifferences(back, s)) << ScenarioToYaml(s);
+  EXPECT_FALSE(back == PaperScenario());
+  EXPECT_THAT(ScenarioDifferences(back, PaperScenario()), ::testing::Contains(::testing::HasSubstr("controller.phi")));
+}
+
+TEST(ScenarioYamlTest, AFileChangesOnlyWhatItGives) {
+  const Scenario s = ParseScenarioYaml("controller:\n  phi: 0.02\nduration_s: 1.5\nsteady_from_s: 1\n", "small.yaml");
+  EXPECT_EQ(s.controller.phi, 0.02);
+  EXPECT_EQ(s.duration_s, 1.5);
+  Scenario expected = PaperScenario();
+  expected.controller.phi = 0.02;
+  expected.duration_s = 1.5;
+  expected.steady_from_s = 1.0;
+  EXPECT_TRUE(s == expected) << JoinLines(ScenarioDifferences(s, expected));
+}
+
+TEST(ScenarioYamlTest, UnknownKeyNamesFileLineAndKey) {
+  EXPECT_THAT([] { ParseScenarioYaml("name: x\ncontroller:\n  lambda: 10\n  lamda: 3\n", "typo.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("typo.yaml:4: controller.lamda: unknown key \\(known here: .*lambda.*\\)")));
+  EXPECT_THAT([] { ParseScenarioYaml("durations: 3\n", "top.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("top.yaml:1: durations: unknown key.*")));
+}
+
+TEST(ScenarioYamlTest, WrongTypeNamesFileLineAndKey) {
+  EXPECT_THAT([] { ParseScenarioYaml("name: x\n\nduration_s: long\n", "type.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("type.yaml:3: duration_s: must be a number, got 'long'")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  clip_voltage: 3\n", "bool.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("bool.yaml:2: controller.clip_voltage: must be true or false, got '3'")));
+  EXPECT_THAT([] { ParseScenarioYaml("motors:\n  R: [1, 2, 3]\n", "size.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("size.yaml:2: motors.R: must have 6 entries, got 3")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  law: fuzzy\n", "enum.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "enum.yaml:2: controller.law: must be one of smc, asmc, asmc-boundary-layer, got 'fuzzy'")));
+}
+
+TEST(ScenarioYamlTest, MissingValueNamesFileLineAndKey) {
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  lambda: 10\n  gamma:\n", "missing.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("missing.yaml:3: controller.gamma: missing value")));
+  // A segment has no defaults: every field is required.
+  EXPECT_THAT(
+      [] {
+        ParseScenarioYaml("trajectory:\n  kind: segments\n  segments:\n    - hold:\n        position: [0.4, 0, 0.3]\n"
+                          "        rotation: [[1, 0, 0], [0, -1, 0], [0, 0, -1]]\n",
+                          "segment.yaml");
+      },
+      ThrowsMessage<std::invalid_argument>(
+          MatchesRegex("segment.yaml:5: trajectory.segments\\[0\\].hold.duration: missing.*")));
+  // A complete file must give every key.
+  EXPECT_THAT([] { ParseScenarioYaml("name: x\n", "short.yaml", Scenario{}, {.require_every_key = true}); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("short.yaml:1: robot: missing.*")));
+}
+
+TEST(ScenarioYamlTest, OutOfRangeValueNamesFileLineAndKey) {
+  EXPECT_THAT([] { ParseScenarioYaml("name: paper\n\n\n\n\n\n\n\n\n\n\ncontroller:\n  phi: -1\n", "paper.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("paper.yaml:13: controller.phi: must be positive, got -1")));
+  EXPECT_THAT([] { ParseScenarioYaml("ik:\n  solution: 9\n", "ik.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("ik.yaml:2: ik.solution: must be in 1..8, got 9")));
+  EXPECT_THAT([] { ParseScenarioYaml("motors:\n  L: [1, 1, 1, 1, -2, 1]\n", "l.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("l.yaml:2: motors.L\\[4\\]: must be positive, got -2")));
+  EXPECT_THAT([] { ParseScenarioYaml("duration_s: 2\nsteady_from_s: 3\n", "steady.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("steady.yaml: scenario: steady_from_s: must be below duration_s = 2, got 3")));
+}
+
+TEST(ScenarioYamlTest, BadYamlAndMissingFile) {
+  EXPECT_THAT([] { ParseScenarioYaml("controller: [1, 2\n", "broken.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("broken.yaml:[0-9]+: not valid YAML: .*")));
+  EXPECT_THAT([] { LoadScenarioFile("/nonexistent/x.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("cannot read the scenario file '/nonexistent/x.yaml'")));
+}
+
+}  // namespace
+}  // namespace rled::diagrams

@@ -1,0 +1,113 @@
+#pragma once
+// The true RLED plant of MODEL.md §2 for the controller tests, written directly from the
+// two equations (forward dynamics + motor equation), independently of the third-order
+// model under test:
+//   q̈ = M⁻¹ (K_t i − C q̇ − g − D q̇ − w_R),   di/dt = L⁻¹ (v − R i − K_v q̇ − w_A).
+
+#include <functional>
+#include <string>
+#include <utility>
+
+#include <Eigen/Core>
+
+#include "rled/framework/leaf_system.h"
+#include "rled/systems/actuators/dc_motor_parameters.h"
+#include "rled/systems/manipulator/chain.h"
+#include "rled/systems/manipulator/forward_dynamics.h"
+#include "rled/systems/manipulator/workspace.h"
+
+namespace rled::controllers::testing {
+
+using manipulator::JointVectord;
+
+/// w_R(t) (N·m) and w_A(t) (V), each of n entries.
+using DisturbanceFunction =
+    std::function<void(double t, Eigen::Ref<Eigen::VectorXd> w_R, Eigen::Ref<Eigen::VectorXd> w_A)>;
+
+/// The state x = [q, q̇, i] (3n) and its derivative, plus q̈.
+struct PlantRates {
+  Eigen::VectorXd xdot;
+  JointVectord qddot;
+};
+
+inline void PlantDerivatives(const manipulator::Chain& chain, const actuators::DcMotorParameters& motors,
+                             manipulator::Workspace<double>& ws, const Eigen::Ref<const Eigen::VectorXd>& x,
+                             const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& w_R,
+                             const Eigen::Ref<const Eigen::VectorXd>& w_A, Eigen::Ref<Eigen::VectorXd> xdot,
+                             JointVectord& qddot) {
+  const int n = chain.num_joints();
+  const auto q = x.head(n);
+  const auto qdot = x.segment(n, n);
+  const auto i = x.tail(n);
+  const JointVectord tau = motors.K_t.cwiseProduct(i) - w_R;
+  qddot = manipulator::ForwardDynamics(chain, ws, q, qdot, tau, manipulator::Friction::kIncluded);
+  xdot.head(n) = qdot;
+  xdot.segment(n, n) = qddot;
+  xdot.tail(n) = (v - motors.R.cwiseProduct(i) - motors.K_v.cwiseProduct(qdot) - w_A).cwiseQuotient(motors.L);
+}
+
+/// The plant as a block: input "v"; outputs "q", "qdot", "qddot", "current" (state only: q̈
+/// is a function of the state and of w_R(t)); state [q, q̇, i].
+class TruePlant final : public LeafSystem {
+ public:
+  TruePlant(std::string name, manipulator::Chain chain, actuators::DcMotorParameters motors,
+            const Eigen::VectorXd& x0, DisturbanceFunction disturbances = {})
+      : LeafSystem(std::move(name)),
+        chain_(std::move(chain)),
+        motors_(std::move(motors)),
+        disturbances_(std::move(disturbances)),
+        n_(chain_.num_joints()) {
+    v_ = &DeclareInputPort("v", n_);
+    DeclareOutputPort("q", n_, [this](const Context& c, Eigen::Ref<Eigen::VectorXd> y) {
+      y = c.get_continuous_state().head(n_);
+    }, PortDependencies::StateOnly());
+    DeclareOutputPort("qdot", n_, [this](const Context& c, Eigen::Ref<Eigen::VectorXd> y) {
+      y = c.get_continuous_state().segment(n_, n_);
+    }, PortDependencies::StateOnly());
+    DeclareOutputPort("qddot", n_, [this](const Context& c, Eigen::Ref<Eigen::VectorXd> y) {
+      Scratch& s = c.get_mutable_record<Scratch>(scratch_);
+      Disturb(c.get_time(), s);
+      // q̈ does not depend on v (only di/dt does, which is not used here).
+      PlantDerivatives(chain_, motors_, s.ws, c.get_continuous_state(), s.zero, s.w_R, s.w_A, s.xdot, s.qddot);
+      y = s.qddot;
+    }, PortDependencies::StateOnly());
+    DeclareOutputPort("current", n_, [this](const Context& c, Eigen::Ref<Eigen::VectorXd> y) {
+      y = c.get_continuous_state().tail(n_);
+    }, PortDependencies::StateOnly());
+    DeclareContinuousState(x0);
+    scratch_ = DeclareRecord(Scratch{manipulator::Workspace<double>(chain_), Eigen::VectorXd::Zero(n_),
+                                     Eigen::VectorXd::Zero(n_), Eigen::VectorXd::Zero(n_),
+                                     Eigen::VectorXd::Zero(3 * n_), JointVectord::Zero(n_)});
+  }
+
+  const manipulator::Chain& chain() const { return chain_; }
+
+ private:
+  struct Scratch {
+    manipulator::Workspace<double> ws;
+    Eigen::VectorXd w_R, w_A, zero, xdot;
+    JointVectord qddot;
+  };
+  void Disturb(double t, Scratch& s) const {
+    if (disturbances_) {
+      disturbances_(t, s.w_R, s.w_A);
+    } else {
+      s.w_R.setZero();
+      s.w_A.setZero();
+    }
+  }
+  void DoCalcTimeDerivatives(const Context& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
+    Scratch& s = c.get_mutable_record<Scratch>(scratch_);
+    Disturb(c.get_time(), s);
+    PlantDerivatives(chain_, motors_, s.ws, c.get_continuous_state(), v_->Eval(c), s.w_R, s.w_A, xdot, s.qddot);
+  }
+
+  manipulator::Chain chain_;
+  actuators::DcMotorParameters motors_;
+  DisturbanceFunction disturbances_;
+  int n_;
+  const InputPort* v_ = nullptr;
+  int scratch_ = -1;
+};
+
+}  // namespace rled::controllers::testing

@@ -1,0 +1,255 @@
+#include "rled/systems/manipulator_blocks/arm_dynamics.h"
+
+#include <cmath>
+#include <random>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/framework/diagram_builder.h"
+#include "rled/framework/error.h"
+#include "rled/framework/integrators/cvode_integrator.h"
+#include "rled/framework/primitives/constant_source.h"
+#include "rled/framework/simulator.h"
+#include "rled/systems/manipulator/forward_dynamics.h"
+#include "rled/systems/manipulator/paper_arm.h"
+#include "rled/systems/manipulator/rnea.h"
+#include "rled/systems/manipulator/workspace.h"
+#include "rled/tests/support/allocation_counter.h"
+
+namespace rled::manipulator {
+namespace {
+
+using Eigen::VectorXd;
+
+VectorXd Random6(std::mt19937& rng, double magnitude) {
+  std::uniform_real_distribution<double> u(-magnitude, magnitude);
+  VectorXd x(6);
+  for (int i = 0; i < 6; ++i) x[i] = u(rng);
+  return x;
+}
+
+// The paper's arm without friction (for energy conservation).
+Chain FrictionlessPaperChain() {
+  const Chain chain = paper_arm::MakeChain();
+  std::vector<Segment> segments = chain.segments();
+  for (Segment& s : segments) s.joint.viscous_friction = 0.0;
+  return Chain(chain.name(), segments, chain.tool_in_last_link(), chain.gravity());
+}
+
+class ArmDynamicsTest : public ::testing::Test {
+ protected:
+  ArmDynamicsTest() : arm_("arm", paper_arm::MakeChain()), context_(arm_.CreateDefaultContext()) {}
+
+  VectorXd Qddot() {
+    VectorXd qddot(6);
+    arm_.get_qddot_output_port().Calc(*context_, qddot);
+    return qddot;
+  }
+
+  ArmDynamics arm_;
+  std::unique_ptr<Context> context_;
+  std::mt19937 rng_{7};
+};
+
+TEST_F(ArmDynamicsTest, PortsAndDependencies) {
+  EXPECT_EQ(arm_.num_continuous_states(), 12);
+  EXPECT_EQ(arm_.GetInputPort("tau").size(), 6);
+  EXPECT_EQ(arm_.GetInputPort("w_R").size(), 6);
+  // q and q̇ break loops; q̈ feeds τ and w_R through (MODEL.md §2).
+  for (int input = 0; input < 2; ++input) {
+    EXPECT_FALSE(arm_.HasDirectFeedthrough(input, 0));
+    EXPECT_FALSE(arm_.HasDirectFeedthrough(input, 1));
+    EXPECT_TRUE(arm_.HasDirectFeedthrough(input, 2));
+  }
+  EXPECT_EQ(arm_.DescribeContinuousState(7), "state 'qdot_2' (index 7 of 'arm')");
+}
+
+TEST_F(ArmDynamicsTest, AccelerationIsForwardDynamicsWithFrictionAndDisturbance) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  for (int trial = 0; trial < 10; ++trial) {
+    const VectorXd q = Random6(rng_, 3.0), qdot = Random6(rng_, 2.0);
+    const VectorXd tau = Random6(rng_, 50.0), w_R = Random6(rng_, 2.0);
+    arm_.SetState(context_.get(), q, qdot);
+    arm_.get_torque_input_port().FixValue(context_.get(), tau);
+    arm_.get_disturbance_input_port().FixValue(context_.get(), w_R);
+    const VectorXd expected = ForwardDynamics(chain, ws, q, qdot, VectorXd(tau - w_R), Friction::kIncluded);
+    EXPECT_TRUE(Qddot().isApprox(expected, 1e-14)) << Qddot().transpose() << "\n" << expected.transpose();
+    VectorXd xdot(12);
+    arm_.CalcTimeDerivatives(*context_, xdot);
+    EXPECT_EQ(xdot.head(6), qdot);
+    EXPECT_EQ(xdot.tail(6), Qddot());
+    VectorXd q_out(6), qdot_out(6);
+    arm_.get_q_output_port().Calc(*context_, q_out);
+    arm_.get_qdot_output_port().Calc(*context_, qdot_out);
+    EXPECT_EQ(q_out, q);
+    EXPECT_EQ(qdot_out, qdot);
+  }
+}
+
+TEST_F(ArmDynamicsTest, InverseDynamicsTorqueGivesTheDesiredAcceleration) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  for (int trial = 0; trial < 10; ++trial) {
+    const VectorXd q = Random6(rng_, 3.0), qdot = Random6(rng_, 2.0), qddot0 = Random6(rng_, 5.0);
+    // τ = RNEA(q, q̇, q̈₀) + D q̇ with w_R = 0 must return q̈₀.
+    const VectorXd tau = Rnea(chain, ws, q, qdot, qddot0, Friction::kIncluded);
+    arm_.SetState(context_.get(), q, qdot);
+    arm_.get_torque_input_port().FixValue(context_.get(), tau);
+    arm_.get_disturbance_input_port().FixValue(context_.get(), VectorXd::Zero(6));
+    EXPECT_LT((Qddot() - qddot0).cwiseAbs().maxCoeff(), 1e-10);
+  }
+}
+
+// dE/dt along the vector field, by a central difference of E along ẋ: the power balance
+// dE/dt = q̇ᵀ (τ − w_R − D q̇) (MODEL.md §2; Ṁ − 2C is skew-symmetric).
+double EnergyRate(const ArmDynamics& arm, Context* context, double h) {
+  const VectorXd x = context->get_continuous_state();
+  VectorXd xdot(x.size());
+  arm.CalcTimeDerivatives(*context, xdot);
+  auto energy_at = [&](const VectorXd& state) {
+    context->SetContinuousState(state);
+    return arm.CalcKineticEnergy(*context) + arm.CalcPotentialEnergy(*context);
+  };
+  const double rate = (energy_at(x + h * xdot) - energy_at(x - h * xdot)) / (2 * h);
+  context->SetContinuousState(x);
+  return rate;
+}
+
+TEST_F(ArmDynamicsTest, PowerBalance) {
+  for (int trial = 0; trial < 5; ++trial) {
+    const VectorXd q = Random6(rng_, 3.0), qdot = Random6(rng_, 2.0);
+    const VectorXd tau = Random6(rng_, 30.0), w_R = Random6(rng_, 2.0);
+    arm_.SetState(context_.get(), q, qdot);
+    arm_.get_torque_input_port().FixValue(context_.get(), tau);
+    arm_.get_disturbance_input_port().FixValue(context_.get(), w_R);
+    // D = I for the paper's arm (MODEL.md §2).
+    const double expected = qdot.dot(tau - w_R - qdot);
+    EXPECT_NEAR(EnergyRate(arm_, context_.get(), 1e-6), expected, 1e-6 * (1 + std::abs(expected)));
+    // Friction only: dE/dt = −q̇ᵀ D q̇.
+    arm_.get_torque_input_port().FixValue(context_.get(), VectorXd::Zero(6));
+    arm_.get_disturbance_input_port().FixValue(context_.get(), VectorXd::Zero(6));
+    EXPECT_NEAR(EnergyRate(arm_, context_.get(), 1e-6), -qdot.squaredNorm(), 1e-6 * (1 + qdot.squaredNorm()));
+  }
+}
+
+// Builds arm + zero inputs and simulates with CVODE BDF at tight tolerance.
+struct FreeArm {
+  explicit FreeArm(Chain chain, const VectorXd& q0, const VectorXd& qdot0) {
+    DiagramBuilder builder("free");
+    arm = builder.AddSystem<ArmDynamics>("arm", std::move(chain), q0, qdot0);
+    auto* zero = builder.AddSystem<ConstantSource>("zero", VectorXd::Zero(6));
+    builder.Connect(zero->get_output_port(), arm->get_torque_input_port());
+    builder.Connect(zero->get_output_port(), arm->get_disturbance_input_port());
+    diagram = builder.Build();
+  }
+  double Energy(const Context& root) const {
+    const Context& c = diagram->GetSubsystemContext(*arm, root);
+    return arm->CalcKineticEnergy(c) + arm->CalcPotentialEnergy(c);
+  }
+  ArmDynamics* arm = nullptr;
+  std::unique_ptr<Diagram> diagram;
+};
+
+TEST(ArmDynamicsEnergyTest, EnergyIsConservedWithoutFrictionOrInput) {
+  VectorXd q0(6), qdot0(6);
+  q0 << 0.3, 1.2, -0.4, 0.7, 1.1, -0.5;
+  qdot0 << 0.8, -0.5, 1.0, -1.5, 2.0, 1.2;
+  FreeArm free(FrictionlessPaperChain(), q0, qdot0);
+  Simulator simulator(*free.diagram);
+  CvodeOptions options;
+  options.relative_tolerance = 1e-12;
+  options.absolute_tolerance = 1e-12;
+  simulator.ResetIntegrator<CvodeIntegrator>(options);
+  const double e0 = free.Energy(simulator.get_context());
+  double worst = 0.0;
+  simulator.AddObserver([&](const Context& c) { worst = std::max(worst, std::abs(free.Energy(c) - e0)); }, 0.01);
+  simulator.AdvanceTo(1.0);
+  const double kinetic0 = 0.5 * qdot0.squaredNorm();  // scale: the energy in play is O(1) J
+  EXPECT_GT(std::abs(e0), 0.1);
+  EXPECT_LT(worst / std::abs(e0), 1e-8) << "E0 = " << e0 << " J, worst drift " << worst << " J, " << kinetic0;
+}
+
+TEST(ArmDynamicsEnergyTest, FrictionDissipatesExactlyQdotDQdot) {
+  VectorXd q0(6), qdot0(6);
+  q0 << 0.3, 1.2, -0.4, 0.7, 1.1, -0.5;
+  qdot0 << 0.8, -0.5, 1.0, -1.5, 2.0, 1.2;
+  FreeArm free(paper_arm::MakeChain(), q0, qdot0);
+  Simulator simulator(*free.diagram);
+  CvodeOptions options;
+  options.relative_tolerance = 1e-12;
+  options.absolute_tolerance = 1e-12;
+  simulator.ResetIntegrator<CvodeIntegrator>(options);
+  // E(t) + ∫ q̇ᵀ D q̇ dt is constant; the integral by the trapezoid rule on a fine grid.
+  const double e0 = free.Energy(simulator.get_context());
+  double dissipated = 0.0, previous_power = qdot0.squaredNorm(), previous_t = 0.0, worst = 0.0;
+  simulator.AddObserver(
+      [&](const Context& c) {
+        const VectorXd qdot = c.get_continuous_state().segment(6, 6);
+        const double power = qdot.squaredNorm();
+        dissipated += 0.5 * (power + previous_power) * (c.get_time() - previous_t);
+        previous_power = power;
+        previous_t = c.get_time();
+        worst = std::max(worst, std::abs(free.Energy(c) + dissipated - e0));
+      },
+      1e-4);
+  simulator.AdvanceTo(1.0);
+  EXPECT_GT(dissipated, 0.1);
+  EXPECT_LT(worst / std::abs(e0), 1e-6) << "dissipated " << dissipated << " J";
+}
+
+TEST_F(ArmDynamicsTest, DerivativesAllocateNothing) {
+  arm_.SetState(context_.get(), Random6(rng_, 1.0), Random6(rng_, 1.0));
+  arm_.get_torque_input_port().FixValue(context_.get(), Random6(rng_, 1.0));
+  arm_.get_disturbance_input_port().FixValue(context_.get(), Random6(rng_, 1.0));
+  VectorXd xdot(12), qddot(6);
+  arm_.CalcTimeDerivatives(*context_, xdot);
+  rled::testing::ScopedAllocationCount allocations;
+  for (int k = 0; k < 10; ++k) {
+    arm_.CalcTimeDerivatives(*context_, xdot);
+    arm_.get_qddot_output_port().Calc(*context_, qddot);
+  }
+  EXPECT_EQ(allocations.count(), 0u);
+}
+
+TEST_F(ArmDynamicsTest, ContextsAreIndependent) {
+  auto other = arm_.CreateDefaultContext();
+  const VectorXd q1 = Random6(rng_, 1.0), q2 = Random6(rng_, 1.0);
+  arm_.SetState(context_.get(), q1, VectorXd::Zero(6));
+  arm_.SetState(other.get(), q2, VectorXd::Zero(6));
+  for (Context* c : {context_.get(), other.get()}) {
+    arm_.get_torque_input_port().FixValue(c, VectorXd::Zero(6));
+    arm_.get_disturbance_input_port().FixValue(c, VectorXd::Zero(6));
+  }
+  VectorXd a1(6), a2(6), a1_again(6);
+  arm_.get_qddot_output_port().Calc(*context_, a1);
+  arm_.get_qddot_output_port().Calc(*other, a2);
+  arm_.get_qddot_output_port().Calc(*context_, a1_again);
+  EXPECT_EQ(a1, a1_again);
+  EXPECT_NE(a1, a2);
+}
+
+TEST(ArmDynamicsGuardTest, RunawaySpeedStopsTheRunNamingTheJoint) {
+  VectorXd qdot0 = VectorXd::Zero(6);
+  qdot0[2] = 150.0;
+  FreeArm free(paper_arm::MakeChain(), VectorXd::Constant(6, 0.5), qdot0);
+  Simulator simulator(*free.diagram);
+  try {
+    simulator.AdvanceTo(0.01);
+    FAIL() << "expected a SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_THAT(e.what(), ::testing::MatchesRegex(".*joint 3 speed \\|qdot_3\\| = [0-9.e+]+ rad/s exceeds the bound "
+                                                  "100 rad/s at t = [0-9.e-]+ s.*'free/arm'.*"));
+    EXPECT_EQ(e.system_path(), "free/arm");
+  }
+}
+
+TEST(ArmDynamicsConstructionTest, BadArgumentsNameTheBlock) {
+  EXPECT_THAT([] { ArmDynamics("a", paper_arm::MakeChain(), VectorXd::Zero(5)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("ArmDynamics 'a': initial_q has 5 entries, the chain has 6 joints")));
+}
+
+}  // namespace
+}  // namespace rled::manipulator

@@ -1,0 +1,202 @@
+#include "rled/systems/manipulator_blocks/joint_space_reference.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/framework/error.h"
+#include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/jacobian_derivatives.h"
+#include "rled/systems/manipulator/paper_arm.h"
+#include "rled/systems/manipulator/workspace.h"
+#include "rled/systems/trajectories/operational_trajectory.h"
+#include "rled/tests/support/allocation_counter.h"
+
+namespace rled::manipulator {
+namespace {
+
+using Eigen::VectorXd;
+using ::testing::MatchesRegex;
+
+class JointSpaceReferenceTest : public ::testing::Test {
+ protected:
+  explicit JointSpaceReferenceTest(bool with_jerk = true)
+      : chain_(paper_arm::MakeChain()),
+        block_("ik", chain_, paper_arm::MakeInverseKinematics(), Options(with_jerk)),
+        context_(block_.CreateDefaultContext()),
+        trajectory_(trajectories::PaperTrajectory()),
+        ws_(chain_) {}
+
+  static JointSpaceReferenceOptions Options(bool with_jerk) {
+    JointSpaceReferenceOptions options;
+    options.with_jerk = with_jerk;
+    return options;
+  }
+
+  // Fixes the inputs to the paper path at t and sets the context's time.
+  void FixAt(double t) {
+    const trajectories::TrajectorySample x = trajectory_.Evaluate(t);
+    FixPose(t, x.position, x.rotation, x.twist, x.acceleration, x.jerk);
+  }
+  void FixPose(double t, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, const Vector6d& twist,
+               const Vector6d& acceleration, const Vector6d& jerk) {
+    context_->SetTime(t);
+    block_.GetInputPort("position").FixValue(context_.get(), p);
+    block_.GetInputPort("rotation").FixValue(context_.get(), Eigen::Map<const VectorXd>(R.data(), 9));
+    block_.GetInputPort("twist").FixValue(context_.get(), twist);
+    block_.GetInputPort("acceleration").FixValue(context_.get(), acceleration);
+    if (block_.HasInputPort("jerk")) block_.GetInputPort("jerk").FixValue(context_.get(), jerk);
+  }
+  VectorXd Out(const char* name) {
+    VectorXd y(6);
+    block_.GetOutputPort(name).Calc(*context_, y);
+    return y;
+  }
+  // What the simulator does at an update time.
+  void Update() {
+    VectorXd next = context_->get_discrete_state();
+    block_.CalcDiscreteUpdate(*context_, next);
+    context_->SetDiscreteState(next);
+  }
+
+  Chain chain_;
+  JointSpaceReference block_;
+  std::unique_ptr<Context> context_;
+  trajectories::OperationalTrajectory trajectory_;
+  Workspace<double> ws_;
+};
+
+TEST_F(JointSpaceReferenceTest, SatisfiesTheJacobianRelations) {
+  for (double t : {0.3, 1.0, 2.7, 3.9, 5.5, 6.6}) {
+    FixAt(t);
+    const trajectories::TrajectorySample x = trajectory_.Evaluate(t);
+    const VectorXd q = Out("q_d"), qd = Out("qdot_d"), qdd = Out("qddot_d"), qddd = Out("qdddot_d");
+    const Eigen::Isometry3d pose = ToolPose(chain_, ws_, q);
+    EXPECT_LT((pose.translation() - x.position).norm(), 1e-12) << "t = " << t;
+    EXPECT_LT((pose.linear() - x.rotation).cwiseAbs().maxCoeff(), 1e-12) << "t = " << t;
+    ComputeJacobianSecondTimeDerivative(chain_, ws_, q, qd, qdd);
+    const Jacobiand J = ws_.jacobian, Jd = ws_.jacobian_dot, Jdd = ws_.jacobian_ddot;
+    // MODEL.md §1: J q̇_d = ẋ_d, J q̈_d + J̇ q̇_d = ẍ_d, J q⃛_d + 2 J̇ q̈_d + J̈ q̇_d = x⃛_d.
+    EXPECT_LT((J * qd - x.twist).cwiseAbs().maxCoeff(), 1e-12) << "t = " << t;
+    EXPECT_LT((J * qdd + Jd * qd - x.acceleration).cwiseAbs().maxCoeff(), 1e-11) << "t = " << t;
+    EXPECT_LT((J * qddd + 2 * Jd * qdd + Jdd * qd - x.jerk).cwiseAbs().maxCoeff(), 1e-10) << "t = " << t;
+  }
+}
+
+TEST_F(JointSpaceReferenceTest, TracksSolutionTwoAlongThePaperPathContinuously) {
+  const GeometricInverseKinematics ik = paper_arm::MakeInverseKinematics();
+  VectorXd previous;
+  double worst_pose_error = 0.0, worst_jump = 0.0;
+  for (int k = 0; k <= 8000; ++k) {  // 1 ms, the block's unwrap period
+    const double t = 1e-3 * k;
+    FixAt(t);
+    const VectorXd q = Out("q_d");
+    const Eigen::Isometry3d pose = ToolPose(chain_, ws_, q);
+    const trajectories::TrajectorySample x = trajectory_.Evaluate(t);
+    worst_pose_error = std::max({worst_pose_error, (pose.translation() - x.position).norm(),
+                                 (pose.linear() - x.rotation).cwiseAbs().maxCoeff()});
+    // Solution 2 (+,+,−): the wrist is on its − branch.
+    const IkResult result = ik.Solve(pose);
+    ASSERT_EQ(result.status, IkStatus::kSolved) << "t = " << t;
+    const Vector6d wrapped = q.unaryExpr([](double a) { return WrapAngle(a); });
+    EXPECT_LT((result.solution(2) - wrapped).cwiseAbs().maxCoeff(), 1e-9) << "t = " << t;
+    if (k > 0) worst_jump = std::max(worst_jump, (q - previous).cwiseAbs().maxCoeff());
+    previous = q;
+    Update();
+  }
+  EXPECT_LT(worst_pose_error, 1e-12);
+  EXPECT_LT(worst_jump, 0.01);  // joint speeds stay under 1.3 rad/s (MODEL.md §4)
+}
+
+TEST_F(JointSpaceReferenceTest, OutputsDoNotDependOnEvaluationOrder) {
+  FixAt(1.0);
+  Update();
+  FixAt(1.0009);
+  const VectorXd late = Out("q_d");
+  FixAt(1.0002);
+  const VectorXd early = Out("qdot_d");
+  FixAt(1.0009);
+  EXPECT_EQ(Out("q_d"), late);
+  FixAt(1.0002);
+  EXPECT_EQ(Out("qdot_d"), early);
+}
+
+TEST_F(JointSpaceReferenceTest, UnwrapsToTheBranchNearestTheReference) {
+  FixAt(0.0);
+  const VectorXd q = Out("q_d");
+  Eigen::VectorXd reference(7);
+  reference << 1.0, (q + VectorXd::Constant(6, 2 * std::numbers::pi) + VectorXd::Constant(6, 0.1));
+  context_->SetDiscreteState(reference);
+  EXPECT_LT((Out("q_d") - (q + VectorXd::Constant(6, 2 * std::numbers::pi))).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST_F(JointSpaceReferenceTest, UnreachablePoseIsASimulationErrorWithTimeCauseAndPath) {
+  FixPose(0.25, Eigen::Vector3d(2.0, 0.0, 0.3), trajectory_.Rotation(0.0), Vector6d::Zero(), Vector6d::Zero(),
+          Vector6d::Zero());
+  try {
+    Out("q_d");
+    FAIL() << "expected a SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_THAT(e.what(), MatchesRegex("JointSpaceReference 'ik' at t = 0.25 s: the desired pose has no usable IK "
+                                       "solution 2 \\(unreachable: .*beyond the arm's reach.*\\)"));
+    EXPECT_DOUBLE_EQ(e.time(), 0.25);
+    EXPECT_EQ(e.system_path(), "ik");
+  }
+}
+
+TEST_F(JointSpaceReferenceTest, SingularWristIsASimulationError) {
+  VectorXd q(6);
+  q << 0.0, std::numbers::pi / 2, 0.0, 0.0, 0.0, 0.0;  // q5 = 0 (MODEL.md §1)
+  const Eigen::Isometry3d pose = ToolPose(chain_, ws_, q);
+  FixPose(1.5, pose.translation(), pose.linear(), Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero());
+  EXPECT_THAT([&] { Out("qdot_d"); },
+              ::testing::ThrowsMessage<SimulationError>(MatchesRegex(".*at t = 1.5 s: .*singular \\(wrist\\).*")));
+}
+
+TEST_F(JointSpaceReferenceTest, IllConditionedJacobianIsASimulationErrorWithTheConditionNumber) {
+  VectorXd q(6);
+  q << 0.2, 1.4, -0.3, 0.4, 2e-8, 0.1;  // just off the wrist singularity: the IK still solves
+  const Eigen::Isometry3d pose = ToolPose(chain_, ws_, q);
+  FixPose(2.0, pose.translation(), pose.linear(), Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero());
+  EXPECT_THAT([&] { Out("qdot_d"); },
+              ::testing::ThrowsMessage<SimulationError>(
+                  MatchesRegex("JointSpaceReference 'ik' at t = 2 s: the Jacobian at q_d is ill-conditioned "
+                               "\\(condition number [0-9.e+]+ > 1e\\+08\\).*")));
+}
+
+TEST_F(JointSpaceReferenceTest, EvaluationsAllocateNothing) {
+  FixAt(2.5);
+  Out("q_d");
+  VectorXd y(6);
+  rled::testing::ScopedAllocationCount allocations;
+  for (int k = 0; k < 10; ++k) {
+    context_->SetTime(2.5 + 1e-4 * k);  // a new key: recomputes
+    for (int port = 0; port < 4; ++port) block_.get_output_port(port).Calc(*context_, y);
+  }
+  EXPECT_EQ(allocations.count(), 0u);
+}
+
+class JointSpaceReferenceWithoutJerkTest : public JointSpaceReferenceTest {
+ protected:
+  JointSpaceReferenceWithoutJerkTest() : JointSpaceReferenceTest(false) {}
+};
+
+TEST_F(JointSpaceReferenceWithoutJerkTest, HasNoJerkInputAndAZeroJerkOutput) {
+  EXPECT_FALSE(block_.HasInputPort("jerk"));
+  FixAt(3.0);
+  EXPECT_EQ(Out("qdddot_d"), VectorXd::Zero(6));
+  EXPECT_GT(Out("qdot_d").norm(), 0.1);
+}
+
+TEST(JointSpaceReferenceConstructionTest, BadOptionsNameTheBlock) {
+  JointSpaceReferenceOptions options;
+  options.solution_number = 9;
+  EXPECT_THAT([&] { JointSpaceReference("r", paper_arm::MakeChain(), paper_arm::MakeInverseKinematics(), options); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("JointSpaceReference 'r': solution_number must be 1..8, got 9")));
+}
+
+}  // namespace
+}  // namespace rled::manipulator
