@@ -8,10 +8,12 @@
 ///   min_q  f(q) = ½ ‖p(q) − p_d‖² + (w²/4) ‖R(q) − R_d‖_F²      (= ½‖Δp‖² + w²(1 − cos θ))
 ///   s.t.   lower_limit ≤ q ≤ upper_limit   (if respect_joint_limits; infinite = no bound)
 /// with θ the angle of R_dᵀR and w = orientation_weight (m/rad). The gradient is exact from
-/// the geometric Jacobian, ∇f = J_vᵀ Δp + (w²/2) J_ωᵀ vee(R R_dᵀ − R_d Rᵀ); the Hessian is the
-/// Gauss–Newton matrix J_vᵀJ_v + w² J_ωᵀJ_ω (exact at a zero residual, so the last
-/// iterations converge quadratically). After Ipopt returns, the position and orientation
-/// errors are checked against the tolerances.
+/// the geometric Jacobian, ∇f = J_vᵀ Δp + (w²/2) J_ωᵀ vee(R R_dᵀ − R_d Rᵀ). The Hessian is
+/// supplied in two phases: the Gauss–Newton matrix J_vᵀJ_v + w² J_ωᵀJ_ω for up to 30
+/// iterations (it stays with the solution next to the warm start, and is exact at a zero
+/// residual, so a reachable pose converges quadratically), then, if the pose is not yet
+/// within tolerance (a large residual), the exact Hessian from there. After Ipopt returns,
+/// the position and orientation errors are checked against the tolerances.
 ///
 /// Unlike the other algorithms of this folder, Solve allocates (Ipopt's application, its
 /// options and its sparse linear algebra): it is not for a control loop's inner step.
