@@ -39,7 +39,18 @@ bool RenderCsvFigure(const std::string& csv_path, const std::string& png_path, c
          << "set termoption noenhanced\nset datafile separator ','\nset key outside right\nset grid\n"
          << "set multiplot layout " << panels.size() << ",1 title '" << title << "'\n";
   for (const PlotPanel& panel : panels) {
-    script << "set title '" << panel.title << "'\nset xlabel 't (s)'\nset ylabel '" << panel.y_label << "'\nplot ";
+    script << "set title '" << panel.title << "'\nset xlabel 't (s)'\nset ylabel '" << panel.y_label << "'\n";
+    if (panel.log_y) {
+      script << "set logscale y\nset format y '%.0e'\n";
+    } else {
+      script << "unset logscale y\nset format y '% h'\n";
+    }
+    if (panel.from_t) {
+      script << "set xrange [" << *panel.from_t << ":*]\n";
+    } else {
+      script << "set xrange [*:*]\n";
+    }
+    script << "plot ";
     bool first = true;
     for (const std::string& column : panel.columns) {
       const int index = column_of(column);
@@ -47,9 +58,18 @@ bool RenderCsvFigure(const std::string& csv_path, const std::string& png_path, c
         *why = "column '" + column + "' is not in " + csv_path;
         return false;
       }
-      script << (first ? "" : ", ") << "'" << csv_path << "' using 1:" << index << " skip 1 with lines title '"
-             << column << "'";
+      std::ostringstream y;
+      y << (panel.absolute ? "(abs($" : "($") << index << (panel.absolute ? "))" : ")");
+      std::string x = "1";
+      // Samples before from_t are dropped (1/0 is gnuplot's "undefined"), so that the
+      // autoscaled y range is that of the window.
+      if (panel.from_t) x = "($1 >= " + std::to_string(*panel.from_t) + " ? $1 : 1/0)";
+      script << (first ? "" : ", ") << "'" << csv_path << "' using " << x << ":" << y.str()
+             << " skip 1 with lines title '" << column << "'";
       first = false;
+    }
+    for (const auto& [value, name] : panel.reference_lines) {
+      script << ", " << value << " with lines dt 2 lw 2 lc rgb 'black' title '" << name << "'";
     }
     script << "\n";
   }

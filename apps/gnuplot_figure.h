@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rled::apps {
@@ -10,6 +12,15 @@ struct PlotPanel {
   std::string title;
   std::string y_label;
   std::vector<std::string> columns;
+  /// A logarithmic y axis (the steady errors, 1e-5..1e-4, vanish on a linear one);
+  /// non-positive values are left out of the plot.
+  bool log_y = false;
+  /// Plot |column| rather than the column (with log_y: signed errors).
+  bool absolute = false;
+  /// Only samples with t >= from_t (e.g. the steady part after the reaching phase).
+  std::optional<double> from_t = std::nullopt;
+  /// Horizontal reference lines (e.g. the bounds Φ and Φ/λ²), with their titles.
+  std::vector<std::pair<double, std::string>> reference_lines = {};
 };
 
 /// Renders `panels`, stacked, from `csv_path` into the PNG `png_path` with gnuplot

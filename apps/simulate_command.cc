@@ -1,5 +1,6 @@
 #include "rled/apps/simulate_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -129,22 +130,38 @@ bool RenderPath3d(const std::string& csv, const std::string& png, const std::vec
   return true;
 }
 
-// The paper's Figs. 7–13. Returns the files written; warns about the others.
-std::vector<std::string> RenderFigures(const std::string& dir, const std::string& csv) {
+// The paper's Figs. 7–13. Returns the files written; warns about the others. The steady
+// errors (1e-5..1e-4) vanish on linear axes, so each error figure has a log-scale panel
+// too, with the paper's bounds drawn in.
+std::vector<std::string> RenderFigures(const diagrams::Scenario& scenario, const std::string& dir,
+                                       const std::string& csv) {
   struct Figure {
     const char* file;
     const char* title;
     std::vector<PlotPanel> panels;
   };
+  const double phi = scenario.controller.phi, lambda = scenario.controller.lambda;
+  const std::vector<std::pair<double, std::string>> e_bound = {{phi / (lambda * lambda), "phi/lambda^2"}};
+  const std::vector<std::pair<double, std::string>> s_bound = {{phi, "phi"}};
+  // The steady part on the log panels of the end-effector errors: after the reaching phase.
+  const double steady_view_from = std::min(0.5, 0.5 * scenario.duration_s);
+  std::vector<std::string> e_all = Joints("e");
+  e_all.push_back("e_inf");
   const std::vector<Figure> figures = {
       {"joint_errors.png", "Joint errors e = q - q_d (paper Fig. 7)",
-       {{"joint errors", "rad", Joints("e")}, {"max |e_j|", "rad", {"e_inf"}}}},
+       {{"joint errors", "rad", Joints("e")},
+        {"|e_j| and max |e_j| (log scale)", "rad", e_all, true, true, std::nullopt, e_bound}}},
       {"position_error.png", "End-effector position error (paper Fig. 8)",
-       {{"|p_E - p_Ed|", "mm", {"position_error_mm"}}}},
+       {{"|p_E - p_Ed|", "mm", {"position_error_mm"}},
+        {"|p_E - p_Ed| from t = " + std::to_string(steady_view_from).substr(0, 3) + " s (log scale)", "mm",
+         {"position_error_mm"}, true, false, steady_view_from, {}}}},
       {"orientation_errors.png", "End-effector orientation errors (paper Fig. 9)",
-       {{"|x_E - x_Ed|, |y_E - y_Ed|, |z_E - z_Ed|", "", {"x_axis_error", "y_axis_error", "z_axis_error"}}}},
+       {{"|x_E - x_Ed|, |y_E - y_Ed|, |z_E - z_Ed|", "", {"x_axis_error", "y_axis_error", "z_axis_error"}},
+        {"the same from t = " + std::to_string(steady_view_from).substr(0, 3) + " s (log scale)", "",
+         {"x_axis_error", "y_axis_error", "z_axis_error"}, true, false, steady_view_from, {}}}},
       {"sliding_variables.png", "Sliding variables s (paper Fig. 10)",
-       {{"s", "rad/s^2", Joints("s")}, {"max |s_j|", "rad/s^2", {"s_inf"}}}},
+       {{"s", "rad/s^2", Joints("s")},
+        {"max |s_j| (log scale)", "rad/s^2", {"s_inf"}, true, false, std::nullopt, s_bound}}},
       {"beta_hat.png", "Adaptive gain (paper Fig. 11)", {{"beta_hat", "", {"beta_hat"}}}},
       {"voltages.png", "Armature voltages (paper Fig. 12)", {{"v", "V", Joints("v")}}},
   };
@@ -222,7 +239,7 @@ int RunSimulate(const SimulateArguments& args) {
   result.timeseries.WriteCsv(csv);
   WriteTextAtomically(dir / "summary.json", SummaryJson(scenario, result.summary, "").dump(2) + "\n");
   std::vector<std::string> figures;
-  if (scenario.output.figures) figures = RenderFigures(dir.string(), csv);
+  if (scenario.output.figures) figures = RenderFigures(scenario, dir.string(), csv);
 
   const diagrams::ScenarioSummary& m = result.summary;
   const SimulatorStatistics& s = m.statistics;

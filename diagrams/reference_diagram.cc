@@ -1,10 +1,19 @@
 #include "rled/diagrams/reference_diagram.h"
 
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "rled/framework/diagram_builder.h"
+#include "rled/framework/leaf_system.h"
 #include "rled/framework/primitives/adder.h"
+#include "rled/framework/primitives/constant_source.h"
 #include "rled/framework/primitives/multiplexer.h"
+#include "rled/framework/primitives/saturation.h"
+#include "rled/framework/primitives/zero_order_hold.h"
+#include "rled/systems/controllers/computed_torque_controller.h"
+#include "rled/systems/controllers/pid_voltage_controller.h"
+#include "rled/systems/controllers/sliding_mode_law.h"
 #include "rled/systems/disturbances/band_limited_noise_source.h"
 #include "rled/systems/disturbances/sinusoid_source.h"
 #include "rled/systems/manipulator/paper_arm.h"
@@ -39,6 +48,35 @@ const OutputPort& AddDisturbance(DiagramBuilder& builder, const std::string& nam
   builder.Connect(noise->get_value_output_port(), sum->get_input_port(1));
   return sum->get_output_port();
 }
+
+// s = ë + 2λė + λ²e of the arm's motion against the reference (MODEL.md §3), for the
+// baseline controllers, which compute no s themselves.
+//
+//              ┌───────────────────┐
+//   q       ─▶ │                   │
+//   qdot    ─▶ │                   │
+//   qddot   ─▶ │  SlidingVariable  │ ─▶ s   (depends on every input)
+//   q_d     ─▶ │    (no state)     │
+//   qdot_d  ─▶ │                   │
+//   qddot_d ─▶ │                   │
+//              └───────────────────┘
+class SlidingVariable final : public LeafSystem {
+ public:
+  SlidingVariable(std::string name, int n, double lambda) : LeafSystem(std::move(name)), lambda_(lambda) {
+    for (const char* port : {"q", "qdot", "qddot", "q_d", "qdot_d", "qddot_d"}) DeclareInputPort(port, n);
+    DeclareOutputPort("s", n, &SlidingVariable::CalcS);
+  }
+
+ private:
+  void CalcS(const Context& context, Eigen::Ref<Eigen::VectorXd> s) const {
+    const controllers::TrackingError error = controllers::ComputeTrackingError(
+        get_input_port(0).Eval(context), get_input_port(1).Eval(context), get_input_port(2).Eval(context),
+        get_input_port(3).Eval(context), get_input_port(4).Eval(context), get_input_port(5).Eval(context));
+    s = controllers::SlidingSurface(error, lambda_);
+  }
+
+  double lambda_;
+};
 
 }  // namespace
 
@@ -88,10 +126,6 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
   builder.Connect(trajectory->get_acceleration_output_port(), ik->GetInputPort("acceleration"));
   if (with_jerk) builder.Connect(trajectory->get_jerk_output_port(), ik->GetInputPort("jerk"));
 
-  // Controller (MODEL.md §3), with the plant's model as its nominal one: the paper's
-  // uncertainty is the input-matrix error of the options (MODEL.md §4).
-  auto* controller =
-      builder.AddSystem<controllers::SlidingModeController>("controller", chain, scenario.motors, scenario.controller);
   // Plant (MODEL.md §2): motors and arm.
   auto* motors = builder.AddSystem<actuators::DcMotors>("motors", scenario.motors, scenario.initial.current);
   manipulator::ArmDynamicsOptions arm_options;
@@ -101,14 +135,70 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
   const OutputPort& w_R = AddDisturbance(builder, "w_R", scenario.arm_disturbance);
   const OutputPort& w_A = AddDisturbance(builder, "w_A", scenario.motor_disturbance);
 
-  builder.Connect(ik->GetOutputPort("q_d"), controller->get_q_d_input_port());
-  builder.Connect(ik->GetOutputPort("qdot_d"), controller->get_qdot_d_input_port());
-  builder.Connect(ik->GetOutputPort("qddot_d"), controller->get_qddot_d_input_port());
-  builder.Connect(ik->GetOutputPort("qdddot_d"), controller->get_qdddot_d_input_port());
-  builder.Connect(arm->get_q_output_port(), controller->get_q_input_port());
-  builder.Connect(arm->get_qdot_output_port(), controller->get_qdot_input_port());
-  builder.Connect(arm->get_qddot_output_port(), controller->get_qddot_input_port());
-  builder.Connect(controller->get_voltage_output_port(), motors->get_voltage_input_port());
+  // Controller (MODEL.md §3), with the plant's model as its nominal one: the paper's
+  // uncertainty is the input-matrix error of the options (MODEL.md §4). Or a baseline.
+  const OutputPort* voltage = nullptr;
+  const OutputPort* sliding_variable = nullptr;
+  const OutputPort* beta_hat = nullptr;
+  if (scenario.controller_type == ControllerType::kAsmc) {
+    auto* controller = builder.AddSystem<controllers::SlidingModeController>("controller", chain, scenario.motors,
+                                                                             scenario.controller);
+    builder.Connect(ik->GetOutputPort("q_d"), controller->get_q_d_input_port());
+    builder.Connect(ik->GetOutputPort("qdot_d"), controller->get_qdot_d_input_port());
+    builder.Connect(ik->GetOutputPort("qddot_d"), controller->get_qddot_d_input_port());
+    builder.Connect(ik->GetOutputPort("qdddot_d"), controller->get_qdddot_d_input_port());
+    builder.Connect(arm->get_q_output_port(), controller->get_q_input_port());
+    builder.Connect(arm->get_qdot_output_port(), controller->get_qdot_input_port());
+    builder.Connect(arm->get_qddot_output_port(), controller->get_qddot_input_port());
+    voltage = &controller->get_voltage_output_port();
+    sliding_variable = &controller->get_sliding_variable_output_port();
+    beta_hat = &controller->get_beta_hat_output_port();
+    out.controller = controller;
+    out.voltage_controller = controller;
+  } else {
+    const int n = chain.num_joints();
+    LeafSystem* controller = nullptr;
+    if (scenario.controller_type == ControllerType::kPid) {
+      std::optional<Eigen::VectorXd> feedforward;
+      if (scenario.pid.back_emf_feedforward) feedforward = Eigen::VectorXd(scenario.motors.K_v);
+      controller = builder.AddSystem<controllers::PidVoltageController>("controller", n, scenario.pid.kp,
+                                                                        scenario.pid.ki, scenario.pid.kd, feedforward);
+    } else {
+      auto* ctc = builder.AddSystem<controllers::ComputedTorqueController>("controller", chain, scenario.motors,
+                                                                           scenario.computed_torque);
+      builder.Connect(ik->GetOutputPort("qddot_d"), ctc->GetInputPort("qddot_d"));
+      builder.Connect(motors->get_current_output_port(), ctc->get_current_input_port());
+      controller = ctc;
+    }
+    builder.Connect(arm->get_q_output_port(), controller->GetInputPort("q"));
+    builder.Connect(arm->get_qdot_output_port(), controller->GetInputPort("qdot"));
+    builder.Connect(ik->GetOutputPort("q_d"), controller->GetInputPort("q_d"));
+    builder.Connect(ik->GetOutputPort("qdot_d"), controller->GetInputPort("qdot_d"));
+    voltage = &controller->GetOutputPort("v");
+    if (scenario.controller.sample_period > 0) {
+      auto* hold = builder.AddSystem<ZeroOrderHold>("voltage_hold", scenario.controller.sample_period, n);
+      builder.Connect(*voltage, hold->get_input_port());
+      voltage = &hold->get_output_port();
+    }
+    if (scenario.controller.clip_voltage) {
+      const Eigen::VectorXd v_max = scenario.motors.V_max;
+      auto* clip = builder.AddSystem<Saturation>("voltage_clip", -v_max, v_max);
+      builder.Connect(*voltage, clip->get_input_port());
+      voltage = &clip->get_output_port();
+    }
+    auto* s = builder.AddSystem<SlidingVariable>("sliding_variable", n, scenario.controller.lambda);
+    builder.Connect(arm->get_q_output_port(), s->GetInputPort("q"));
+    builder.Connect(arm->get_qdot_output_port(), s->GetInputPort("qdot"));
+    builder.Connect(arm->get_qddot_output_port(), s->GetInputPort("qddot"));
+    builder.Connect(ik->GetOutputPort("q_d"), s->GetInputPort("q_d"));
+    builder.Connect(ik->GetOutputPort("qdot_d"), s->GetInputPort("qdot_d"));
+    builder.Connect(ik->GetOutputPort("qddot_d"), s->GetInputPort("qddot_d"));
+    auto* zero = builder.AddSystem<ConstantSource>("beta_hat", 0.0);
+    sliding_variable = &s->GetOutputPort("s");
+    beta_hat = &zero->get_output_port();
+    out.voltage_controller = controller;
+  }
+  builder.Connect(*voltage, motors->get_voltage_input_port());
   builder.Connect(arm->get_qdot_output_port(), motors->get_joint_velocity_input_port());
   builder.Connect(w_A, motors->get_disturbance_input_port());
   builder.Connect(motors->get_torque_output_port(), arm->get_torque_input_port());
@@ -122,9 +212,9 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
   builder.Connect(arm->get_qdot_output_port(), signals->GetInputPort("qdot"));
   builder.Connect(ik->GetOutputPort("q_d"), signals->GetInputPort("q_d"));
   builder.Connect(ik->GetOutputPort("qdot_d"), signals->GetInputPort("qdot_d"));
-  builder.Connect(controller->get_sliding_variable_output_port(), signals->GetInputPort("s"));
-  builder.Connect(controller->get_beta_hat_output_port(), signals->GetInputPort("beta_hat"));
-  builder.Connect(controller->get_voltage_output_port(), signals->GetInputPort("v"));
+  builder.Connect(*sliding_variable, signals->GetInputPort("s"));
+  builder.Connect(*beta_hat, signals->GetInputPort("beta_hat"));
+  builder.Connect(*voltage, signals->GetInputPort("v"));
   builder.Connect(motors->get_current_output_port(), signals->GetInputPort("i"));
   auto* logger =
       builder.AddSystem<VectorLogger>("logger", ReferenceLogLayout::kSize, scenario.log_period_s, LogColumns());
@@ -133,7 +223,6 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
   out.diagram = builder.Build();
   out.trajectory = trajectory;
   out.inverse_kinematics = ik;
-  out.controller = controller;
   out.motors = motors;
   out.arm = arm;
   out.logger = logger;

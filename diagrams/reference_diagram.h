@@ -9,6 +9,13 @@
 ///                                                                                           [w_A] ────┘ [w_R]─┘
 ///  and a logger of [q, q̇, q_d, q̇_d, s, β̂, v, i] ("signals" → "logger").
 ///
+/// With `controller.type` pid or computed_torque (Scenario::controller_type) the
+/// "controller" block is that baseline instead (computed torque also reads the motors'
+/// current); its v passes through "voltage_hold" (a ZeroOrderHold, when
+/// controller.sample_period > 0) and "voltage_clip" (a Saturation at ±V_max, when
+/// controller.clip_voltage); "sliding_variable" computes s = ë + 2λė + λ²e with the
+/// scenario's λ so that the same metrics are reported, and β̂ is logged as 0.
+///
 /// The loop has no algebraic loop: the motors' τ and the arm's q, q̇ depend on state only;
 /// the arm's q̈ feeds τ and w_R through, and the controller's v feeds every input through.
 
@@ -39,7 +46,10 @@ struct ReferenceDiagram {
   std::unique_ptr<Diagram> diagram;
   const trajectories::OperationalTrajectorySource* trajectory = nullptr;
   const manipulator::JointSpaceReference* inverse_kinematics = nullptr;
+  /// The sliding-mode controller; nullptr when the scenario's controller is a baseline.
   const controllers::SlidingModeController* controller = nullptr;
+  /// The block named "controller", whatever its type.
+  const System* voltage_controller = nullptr;
   const actuators::DcMotors* motors = nullptr;
   const manipulator::ArmDynamics* arm = nullptr;
   const VectorLogger* logger = nullptr;

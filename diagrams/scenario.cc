@@ -25,6 +25,7 @@ Scenario PaperScenario() {
   }
   s.trajectory.kind = "paper";
   s.ik_solution = 2;
+  s.controller_type = ControllerType::kAsmc;
   s.controller.law = controllers::SlidingModeLaw::kAsmcBoundaryLayer;  // (55) with (52)
   s.controller.use_reference_jerk = false;
   s.controller.lambda = 10.0;

@@ -12,6 +12,7 @@
 
 #include "rled/framework/integrators/integrator_factory.h"
 #include "rled/systems/actuators/dc_motor_parameters.h"
+#include "rled/systems/controllers/computed_torque_controller.h"
 #include "rled/systems/controllers/sliding_mode_controller.h"
 #include "rled/systems/disturbances/band_limited_noise_source.h"
 #include "rled/systems/manipulator/types.h"
@@ -49,6 +50,23 @@ struct InitialState {
   manipulator::Vector6d current = manipulator::Vector6d::Zero();
 };
 
+/// Which controller drives the motors (`controller.type`): the paper's sliding-mode
+/// controller or one of the baselines, for comparison on the same scenario.
+enum class ControllerType {
+  kAsmc,            ///< controllers::SlidingModeController with Scenario::controller (the paper's)
+  kPid,             ///< controllers::PidVoltageController with Scenario::pid
+  kComputedTorque,  ///< controllers::ComputedTorqueController with Scenario::computed_torque
+};
+
+/// The PID-on-voltage baseline (controllers::PidVoltageController): per-joint gains.
+/// The defaults are those of docs/controllers.md's smoke test.
+struct PidSpec {
+  Eigen::VectorXd kp = Eigen::VectorXd::Constant(6, 200.0);  ///< V/rad
+  Eigen::VectorXd ki = Eigen::VectorXd::Constant(6, 400.0);  ///< V/(rad·s)
+  Eigen::VectorXd kd = Eigen::VectorXd::Constant(6, 2.0);    ///< V·s/rad
+  bool back_emf_feedforward = true;                          ///< adds K_v q̇_d
+};
+
 /// What a run writes (apps/simulate_command.h).
 struct OutputSpec {
   std::string directory = "out";
@@ -64,7 +82,14 @@ struct Scenario {
   TrajectorySpec trajectory;
   int ik_solution = 2;              ///< MODEL.md §1: the paper tracks solution 2
   double ik_unwrap_period_s = 0.1;  ///< the IK block's branch reference update (JointSpaceReferenceOptions)
+  /// The controller: `controller_type` picks the block. The sliding-mode options also give
+  /// λ and Φ of the reported s = ë + 2λė + λ²e for every type; for the baselines,
+  /// `controller.clip_voltage` clips their v at ±V_max and `controller.sample_period`
+  /// holds it (zero-order hold) between samples, as for the ASMC.
+  ControllerType controller_type = ControllerType::kAsmc;
   controllers::SlidingModeControllerOptions controller;
+  PidSpec pid;
+  controllers::ComputedTorqueControllerOptions computed_torque;
   InitialState initial;
   std::string integrator = "cvode-bdf";
   IntegratorSettings integrator_settings;

@@ -73,6 +73,13 @@ const EnumNames<ControllerModel>& ModelNames() {
   return names;
 }
 
+const EnumNames<ControllerType>& ControllerTypeNames() {
+  static const EnumNames<ControllerType> names = {{"asmc", ControllerType::kAsmc},
+                                                  {"pid", ControllerType::kPid},
+                                                  {"computed_torque", ControllerType::kComputedTorque}};
+  return names;
+}
+
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -116,6 +123,7 @@ void VisitScenario(V& v, Scenario& s) {
   });
   v.Group("controller", [&] {
     controllers::SlidingModeControllerOptions& c = s.controller;
+    v.Enum("type", s.controller_type, ControllerTypeNames());
     v.Enum("law", c.law, LawNames());
     v.Value("use_reference_jerk", c.use_reference_jerk);
     v.Value("lambda", c.lambda, Positive());
@@ -129,6 +137,17 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("input_matrix_error_frequency", c.input_matrix_error_frequency, NonNegative());
     v.Value("clip_voltage", c.clip_voltage);
     v.Value("sample_period", c.sample_period, NonNegative());
+    v.Group("pid", [&] {
+      v.Value("kp", s.pid.kp, Sized(NonNegative(), 6));
+      v.Value("ki", s.pid.ki, Sized(NonNegative(), 6));
+      v.Value("kd", s.pid.kd, Sized(NonNegative(), 6));
+      v.Value("back_emf_feedforward", s.pid.back_emf_feedforward);
+    });
+    v.Group("computed_torque", [&] {
+      v.Value("kp", s.computed_torque.kp, NonNegative());
+      v.Value("kd", s.computed_torque.kd, NonNegative());
+      v.Value("current_gain", s.computed_torque.current_gain, NonNegative());
+    });
   });
   v.Group("initial", [&] {
     v.OptionalVector("q", s.initial.q, "ik");
@@ -678,9 +697,12 @@ void ValidateScenario(const Scenario& scenario) {
     throw std::invalid_argument("scenario: steady_from_s: must be below duration_s = " +
                                 FormatNumber(scenario.duration_s) + ", got " + FormatNumber(scenario.steady_from_s));
   }
-  for (const DisturbanceSpec* d : {&scenario.arm_disturbance, &scenario.motor_disturbance}) {
+  for (const auto& [name, d] : {std::pair{"w_R", &scenario.arm_disturbance}, std::pair{"w_A", &scenario.motor_disturbance}}) {
     if (d->noise && !(d->noise_options.f_min_hz < d->noise_options.f_max_hz)) {
-      throw std::invalid_argument("scenario: disturbances noise: f_min_hz must be below f_max_hz");
+      throw std::invalid_argument(std::string("scenario: disturbances.") + name +
+                                  ".noise.f_min_hz: must be below f_max_hz = " +
+                                  FormatNumber(d->noise_options.f_max_hz) + ", got " +
+                                  FormatNumber(d->noise_options.f_min_hz));
     }
   }
   if (scenario.trajectory.kind == "segments" && scenario.trajectory.segments.empty()) {

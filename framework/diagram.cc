@@ -122,9 +122,9 @@ void Diagram::DoCalcOutput(const Context& context, int port, Eigen::Ref<Eigen::V
   out = context.output_buffers_[static_cast<std::size_t>(node.system)][static_cast<std::size_t>(node.port)];
 }
 
-double Diagram::DoGetNextEventTime(double time) const {
+double Diagram::DoGetNextEventTime(double time, EventKind kind) const {
   double next = std::numeric_limits<double>::infinity();
-  for (const auto& system : systems_) next = std::min(next, system->DoGetNextEventTime(time));
+  for (const auto& system : systems_) next = std::min(next, system->DoGetNextEventTime(time, kind));
   return next;
 }
 

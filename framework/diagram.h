@@ -63,7 +63,7 @@ class Diagram final : public System {
   void DoSetDefaultState(Context* context) const override;
   void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override;
   void DoCalcOutput(const Context& context, int port, Eigen::Ref<Eigen::VectorXd> out) const override;
-  double DoGetNextEventTime(double time) const override;
+  double DoGetNextEventTime(double time, EventKind kind) const override;
   bool DoHasDiscreteUpdateAt(double time) const override;
   void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const override;
   void DoPublish(const Context& context, bool per_step) const override;

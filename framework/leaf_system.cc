@@ -117,10 +117,14 @@ void LeafSystem::DoCalcOutput(const Context& context, int port, Eigen::Ref<Eigen
   output_calcs_[static_cast<std::size_t>(port)](context, out);
 }
 
-double LeafSystem::DoGetNextEventTime(double time) const {
+double LeafSystem::DoGetNextEventTime(double time, EventKind kind) const {
   double next = std::numeric_limits<double>::infinity();
-  for (const auto& e : periodic_updates_) next = std::min(next, NextPeriodicTime(e.period, e.offset, time));
-  for (const auto& e : periodic_publishes_) next = std::min(next, NextPeriodicTime(e.period, e.offset, time));
+  if (kind != EventKind::kPublish) {
+    for (const auto& e : periodic_updates_) next = std::min(next, NextPeriodicTime(e.period, e.offset, time));
+  }
+  if (kind != EventKind::kDiscreteUpdate) {
+    for (const auto& e : periodic_publishes_) next = std::min(next, NextPeriodicTime(e.period, e.offset, time));
+  }
   return next;
 }
 

@@ -136,7 +136,7 @@ class LeafSystem : public System {
   std::unique_ptr<Context> DoMakeContext() const final;
   void DoSetDefaultState(Context* context) const final;
   void DoCalcOutput(const Context& context, int port, Eigen::Ref<Eigen::VectorXd> out) const final;
-  double DoGetNextEventTime(double time) const final;
+  double DoGetNextEventTime(double time, EventKind kind) const final;
   bool DoHasDiscreteUpdateAt(double time) const final;
   void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const final;
   void DoPublish(const Context& context, bool per_step) const final;

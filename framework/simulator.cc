@@ -66,11 +66,14 @@ void Simulator::Initialize() {
   WallClock clock(&wall_time_s_);
   wall_time_s_ = 0.0;
   discrete_updates_ = 0;
+  interpolated_publishes_ = 0;
   start_time_ = context_->get_time();
   if (!std::isfinite(start_time_)) {
     throw std::invalid_argument("Simulator::Initialize: the context's time is " + FormatNumber(start_time_));
   }
   discrete_scratch_.resize(system_.num_discrete_states());
+  x_step_end_.resize(system_.num_continuous_states());
+  x_interpolated_.resize(system_.num_continuous_states());
   integrator_->Initialize(system_, context_.get());
   CheckFinite("at initialization");
   initialized_ = true;
@@ -109,10 +112,45 @@ void Simulator::PublishAndObserve(bool per_step) {
   }
 }
 
-double Simulator::NextStopTime(double t, double t_final) const {
-  double stop = std::min(t_final, system_.GetNextEventTime(t));
-  for (const auto& entry : periodic_observers_) stop = std::min(stop, System::NextPeriodicTime(entry.period, 0.0, t));
-  return stop;
+double Simulator::NextPublishOrObserverTime(double t) const {
+  double next = system_.GetNextPublishTime(t);
+  for (const auto& entry : periodic_observers_) next = std::min(next, System::NextPeriodicTime(entry.period, 0.0, t));
+  return next;
+}
+
+double Simulator::NextStopTime(double t, double t_final, bool interpolate) const {
+  if (interpolate) return std::min(t_final, system_.GetNextDiscreteUpdateTime(t));
+  return std::min({t_final, system_.GetNextEventTime(t), NextPublishOrObserverTime(t)});
+}
+
+void Simulator::PublishInsideStep(double t0, double t1, bool dense) {
+  double t_e = NextPublishOrObserverTime(t0);
+  if (!(t_e < t1)) return;
+  Context& context = *context_;
+  x_step_end_ = context.get_continuous_state();
+  // Whatever a handler throws, the context goes back to the step's end: the
+  // integrator's history (CVODE, FSAL) refers to it.
+  struct Restore {
+    Context& context;
+    const Eigen::VectorXd& x;
+    double t;
+    ~Restore() {
+      context.SetTime(t);
+      context.get_mutable_continuous_state() = x;
+    }
+  } restore{context, x_step_end_, t1};
+  for (; t_e < t1; t_e = NextPublishOrObserverTime(t_e)) {
+    context.SetTime(t_e);
+    if (dense) {
+      integrator_->CalcDenseOutput(t_e, x_interpolated_);
+      context.get_mutable_continuous_state() = x_interpolated_;
+    }  // else a gap of a few ulps, over which the state is taken as constant
+    if (system_.HasPublishAt(t_e, /*per_step=*/false)) system_.Publish(context, /*per_step=*/false);
+    for (const auto& entry : periodic_observers_) {
+      if (System::IsPeriodicTime(entry.period, 0.0, t_e)) entry.observer(context);
+    }
+    ++interpolated_publishes_;
+  }
 }
 
 void Simulator::AdvanceTo(double t_final) {
@@ -135,13 +173,17 @@ void Simulator::AdvanceTo(double t_final) {
       integrator_->Reset();
     }
     // 2. One integration step toward the next stop, landing on it exactly.
-    const double t_stop = NextStopTime(t, t_final);
+    const bool interpolate = system_.num_continuous_states() > 0 && publishes_by_interpolation();
+    const double t_stop = NextStopTime(t, t_final, interpolate);
     if (system_.num_continuous_states() == 0 || SameTime(t, t_stop)) {
       context.SetTime(t_stop);  // nothing to integrate, or a gap of a few ulps
+      if (interpolate) PublishInsideStep(t, t_stop, /*dense=*/false);
     } else {
       integrator_->Step(t_stop);
       // 3. The integrator checks derivatives; the state is checked here.
       CheckFinite("after an integration step");
+      // 3b. Publish events and observers inside the step, on the dense output.
+      if (interpolate) PublishInsideStep(t, context.get_time(), /*dense=*/true);
     }
     // 4. Observe the new time.
     PublishAndObserve(/*per_step=*/true);
@@ -156,6 +198,7 @@ SimulatorStatistics Simulator::get_statistics() const {
   stats.rejected_steps = integ.rejected_steps;
   stats.derivative_evaluations = integ.derivative_evaluations;
   stats.discrete_updates = discrete_updates_;
+  stats.interpolated_publishes = interpolated_publishes_;
   stats.simulated_time_s = context_->get_time() - start_time_;
   stats.wall_time_s = wall_time_s_;
   stats.extra = integ.extra;

@@ -18,6 +18,9 @@ struct SimulatorStatistics {
   long rejected_steps = 0;
   long derivative_evaluations = 0;
   long discrete_updates = 0;
+  /// Publish events and periodic observers run on the integrator's dense output
+  /// inside a step (Simulator::set_publish_by_interpolation()).
+  long interpolated_publishes = 0;
   double simulated_time_s = 0.0;
   double wall_time_s = 0.0;
   /// Simulated seconds per wall-clock second.
@@ -31,10 +34,15 @@ struct SimulatorStatistics {
 /// One step, from time t:
 ///   1. discrete updates due at t are applied (all read the state before any writes),
 ///      and the integrator is Reset() since the right-hand side may have jumped;
-///   2. the integrator advances x_c toward t_stop = min(next event time, next observer
-///      time, the AdvanceTo target), never past it, landing on t_stop exactly;
+///   2. the integrator advances x_c toward t_stop, never past it, landing on t_stop
+///      exactly. t_stop = min(next discrete update, the AdvanceTo target) and, unless
+///      publishing by interpolation, also the next periodic publish and observer time;
 ///   3. state and derivatives are checked for NaN/Inf (an rled::SimulationError
 ///      names the system, the state and the time);
+///   3b. publishing by interpolation: every periodic publish and observer time t_e
+///      strictly inside the step (t, t_new) runs, in time order, on the context set to
+///      (t_e, x_c(t_e)) from the integrator's dense output; then the context is put
+///      back to (t_new, x_c(t_new)), bit for bit;
 ///   4. publish events due at the new time, per-step publishes, and observers run.
 /// Initialize() runs step 4 at the initial time.
 class Simulator {
@@ -62,6 +70,20 @@ class Simulator {
   /// `period` seconds (the simulator stops there exactly).
   void AddObserver(Observer observer, double period = 0.0);
 
+  /// Default false for now (docs/integrators.md, "Dense output and publishing by
+  /// interpolation": the suite has not been re-run with it on).
+  /// true: periodic publish events and periodic observers do not stop
+  /// the integrator when it has dense output (Integrator::supports_dense_output());
+  /// they run at their exact times on the interpolated state (step 3b above). false,
+  /// or an integrator without dense output: every such time ends a step, as discrete
+  /// updates always do. Either way a publish sees the context at exactly its time.
+  void set_publish_by_interpolation(bool enabled) { publish_by_interpolation_ = enabled; }
+  bool get_publish_by_interpolation() const { return publish_by_interpolation_; }
+  /// Whether the current integrator and setting publish by interpolation.
+  bool publishes_by_interpolation() const {
+    return publish_by_interpolation_ && integrator_->supports_dense_output();
+  }
+
   /// Checks the context, binds the integrator, and publishes at the initial time.
   /// AdvanceTo() calls it when needed; call it again after changing the context.
   void Initialize();
@@ -83,7 +105,11 @@ class Simulator {
 
   void PublishAndObserve(bool per_step);
   void CheckFinite(const char* when) const;
-  double NextStopTime(double t, double t_final) const;
+  double NextStopTime(double t, double t_final, bool interpolate) const;
+  double NextPublishOrObserverTime(double t) const;
+  // Step 3b: publishes and observers at their times strictly inside (t0, t1), on the
+  // integrator's dense output (`dense`) or on the unchanged state (a gap of ulps).
+  void PublishInsideStep(double t0, double t1, bool dense);
 
   const System& system_;
   std::unique_ptr<Context> context_;
@@ -91,6 +117,10 @@ class Simulator {
   std::vector<Observer> per_step_observers_;
   std::vector<PeriodicObserver> periodic_observers_;
   Eigen::VectorXd discrete_scratch_;
+  Eigen::VectorXd x_step_end_;     // x_c at the step's end, kept during step 3b
+  Eigen::VectorXd x_interpolated_;  // the dense output at a publish time
+  bool publish_by_interpolation_ = false;  // see set_publish_by_interpolation()
+  long interpolated_publishes_ = 0;
   bool initialized_ = false;
   double start_time_ = 0.0;
   double wall_time_s_ = 0.0;

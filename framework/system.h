@@ -73,7 +73,13 @@ class System {
 
   /// The earliest periodic event time (discrete update or publish) strictly after
   /// `time`; +infinity when there is none.
-  double GetNextEventTime(double time) const { return DoGetNextEventTime(time); }
+  double GetNextEventTime(double time) const { return DoGetNextEventTime(time, EventKind::kAll); }
+  /// The earliest periodic discrete update time strictly after `time` (+infinity: none).
+  double GetNextDiscreteUpdateTime(double time) const {
+    return DoGetNextEventTime(time, EventKind::kDiscreteUpdate);
+  }
+  /// The earliest periodic publish time strictly after `time` (+infinity: none).
+  double GetNextPublishTime(double time) const { return DoGetNextEventTime(time, EventKind::kPublish); }
   /// Whether any periodic discrete update of this system (or its subsystems) is due
   /// exactly at `time`.
   bool HasDiscreteUpdateAt(double time) const { return DoHasDiscreteUpdateAt(time); }
@@ -114,7 +120,9 @@ class System {
                                      Eigen::Ref<Eigen::VectorXd> derivatives) const = 0;
   virtual void DoCalcOutput(const Context& context, int port,
                             Eigen::Ref<Eigen::VectorXd> out) const = 0;
-  virtual double DoGetNextEventTime(double time) const = 0;
+  /// Which periodic events DoGetNextEventTime() looks at.
+  enum class EventKind { kAll, kDiscreteUpdate, kPublish };
+  virtual double DoGetNextEventTime(double time, EventKind kind) const = 0;
   virtual bool DoHasDiscreteUpdateAt(double time) const = 0;
   virtual void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const = 0;
   virtual void DoPublish(const Context& context, bool per_step) const = 0;

@@ -48,6 +48,7 @@ ik:
   unwrap_period_s: 0.1    # how often the IK block moves its 2π-branch reference (s)
 
 controller:               # (55) with update law (52) [paper]
+  type: asmc                 # asmc | pid | computed_torque (the baselines, for comparison)
   law: asmc-boundary-layer   # smc | asmc | asmc-boundary-layer
   use_reference_jerk: false  # false: jerk-free law, no q⃛_d
   lambda: 10                 # 1/s
@@ -59,7 +60,16 @@ controller:               # (55) with update law (52) [paper]
   input_matrix_error_amplitude: 0.4   # B^3 = (1 + 0.4 sin 10t) B3
   input_matrix_error_frequency: 10    # rad/s
   clip_voltage: false        # not clipped in the reference run
-  sample_period: 0           # 0: continuous-time law
+  sample_period: 0           # 0: continuous-time law; > 0: sampled, zero-order hold (s)
+  pid:                       # type pid: v = -(kp e + ki ∫e + kd ė) [+ K_v q̇_d]
+    kp: [200, 200, 200, 200, 200, 200]   # V/rad
+    ki: [400, 400, 400, 400, 400, 400]   # V/(rad·s)
+    kd: [2, 2, 2, 2, 2, 2]               # V·s/rad
+    back_emf_feedforward: true
+  computed_torque:           # type computed_torque: a* = q̈_d - kd ė - kp e, current loop
+    kp: 400                  # 1/s²
+    kd: 40                   # 1/s
+    current_gain: 20         # V/A
 
 initial:
   q: ik                   # ik: IK solution `ik.solution` of the initial pose; or 6 angles (rad)

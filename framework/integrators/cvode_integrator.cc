@@ -109,6 +109,7 @@ struct CvodeIntegrator::Impl {
     if (ls != nullptr) SUNLinSolFree(ls);
     if (matrix != nullptr) SUNMatDestroy(matrix);
     if (ewt != nullptr) N_VDestroy(ewt);
+    if (dky != nullptr) N_VDestroy(dky);
     if (y != nullptr) N_VDestroy(y);
     if (sunctx != nullptr) SUNContext_Free(&sunctx);
   }
@@ -118,6 +119,7 @@ struct CvodeIntegrator::Impl {
   SUNContext sunctx = nullptr;
   N_Vector y = nullptr;    // CVODE's initial state and output vector
   N_Vector ewt = nullptr;  // CVODE's error weights, copied for the FD Jacobian
+  N_Vector dky = nullptr;  // CVodeGetDky's output (dense output)
   SUNMatrix matrix = nullptr;
   SUNLinearSolver ls = nullptr;
   SUNNonlinearSolver nls = nullptr;
@@ -133,6 +135,9 @@ struct CvodeIntegrator::Impl {
   double t_last = 0.0;
   Eigen::VectorXd x_last;
   Eigen::VectorXd xdot;  // for the Euler bridge
+  // The start of an Euler bridge step, which dense output interpolates linearly.
+  Eigen::VectorXd x_bridge_start;
+  bool last_step_bridged = false;
   // The finite-difference Jacobian's perturbed state and its derivative.
   Eigen::VectorXd x_perturbed, f_perturbed;
   bool needs_restart = false;
@@ -322,6 +327,7 @@ void CvodeIntegrator::DoInitialize() {
   impl.t_last = context().get_time();
   impl.x_last = context().get_continuous_state();
   impl.xdot.setZero(impl.n);
+  impl.x_bridge_start.setZero(impl.n);
   impl.x_perturbed.setZero(impl.n);
   impl.f_perturbed.setZero(impl.n);
   // Initialize() cleared the extras; name them again (DoStep only updates values).
@@ -358,6 +364,8 @@ void CvodeIntegrator::DoInitialize() {
   check(SUNContext_Create(nullptr, &impl.sunctx), "SUNContext_Create");
   impl.y = N_VNew_Serial(impl.n, impl.sunctx);
   check_ptr(impl.y, "N_VNew_Serial");
+  impl.dky = N_VClone(impl.y);
+  check_ptr(impl.dky, "N_VClone");
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(impl.y), impl.n) = impl.x_last;
 
   const bool bdf = options_.method == CvodeOptions::Method::kBdf;
@@ -420,6 +428,9 @@ void CvodeIntegrator::TinyStep(double t_stop) {
   Impl& impl = *impl_;
   const double h = t_stop - impl.t_last;
   EvalDerivatives(impl.t_last, impl.x_last, impl.xdot);
+  impl.x_bridge_start = impl.x_last;
+  set_dense_output_start(impl.t_last);
+  impl.last_step_bridged = true;
   impl.x_last += h * impl.xdot;
   impl.t_last = t_stop;
   AcceptStep(t_stop, impl.x_last);
@@ -579,8 +590,30 @@ void CvodeIntegrator::DoStep(double t_stop) {
                           t, system().GetPath());
   }
   impl.x_last = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(impl.y), impl.n);
+  impl.last_step_bridged = false;
+  set_dense_output_start(t);
   impl.t_last = t_new;
   AcceptStep(t_new, impl.x_last);
+}
+
+void CvodeIntegrator::DoCalcDenseOutput(double t, Eigen::Ref<Eigen::VectorXd> x) const {
+  const Impl& impl = *impl_;
+  if (impl.n == 0) return;
+  if (impl.last_step_bridged) {
+    const double t0 = dense_output_start();
+    const double s = impl.t_last > t0 ? (t - t0) / (impl.t_last - t0) : 1.0;
+    x = impl.x_bridge_start + s * (impl.x_last - impl.x_bridge_start);
+    return;
+  }
+  // The interval [t_n − h_u, t_n] of CVODE's last internal step holds [t0, t_new]
+  // (a step that CVODE ended at t_stop by interpolation lies inside its last one).
+  const int flag = CVodeGetDky(impl.mem, t, 0, impl.dky);
+  if (flag < 0) {
+    throw SimulationError("integrator '" + name() + "': CVodeGetDky(" + FormatDouble(t, 17) + ") failed with " +
+                              FlagName(flag) + ": " + impl.message,
+                          t, system().GetPath());
+  }
+  x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(impl.dky), impl.n);
 }
 
 }  // namespace rled

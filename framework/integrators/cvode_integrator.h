@@ -91,6 +91,10 @@ class CvodeIntegrator final : public Integrator {
   /// "cvode-bdf" or "cvode-adams".
   std::string name() const override;
   bool is_error_controlled() const override { return true; }
+  /// CVODE's interpolating polynomial of the last step (CVodeGetDky, the Nordsieck
+  /// history: order q of the step, error of the same order as the step's); linear
+  /// over an Euler bridge step.
+  bool supports_dense_output() const override { return true; }
   const CvodeOptions& options() const { return options_; }
 
  private:
@@ -99,6 +103,7 @@ class CvodeIntegrator final : public Integrator {
   void DoInitialize() override;
   void DoReset() override;
   void DoStep(double t_stop) override;
+  void DoCalcDenseOutput(double t, Eigen::Ref<Eigen::VectorXd> x) const override;
 
   // Restarts CVODE at the context's time and state.
   void Restart();

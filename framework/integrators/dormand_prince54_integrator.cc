@@ -28,6 +28,11 @@ constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -218
 constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                  e6 = 22.0 / 525, e7 = -1.0 / 40;
 
+// The dense output of DOPRI5 (Hairer's code, contd5): the order-4 continuous extension.
+constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                 d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                 d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+
 // Step-size controller (Hairer's defaults): h_new = h · clamp(0.9 err^(−1/5), 0.2, 5).
 constexpr double kSafety = 0.9;
 constexpr double kMinFactor = 0.2;
@@ -205,12 +210,14 @@ void DormandPrince54Integrator::DoStep(double t_stop) {
     const double err = ErrorNorm();  // NaN or Inf when the trial state overflowed
 
     if (err <= 1.0) {
+      set_dense_output_start(t);
       AcceptStep(t_end, x1_);
       // FSAL: f(t_end, x1) is the next step's first stage. Swapping exchanges the
       // vectors' buffers, no copy and no allocation.
       std::swap(k1_, k7_);
       fsal_valid_ = true;
       t_last_ = t_end;
+      h_last_ = h;
       double factor = err > 0.0 ? kSafety * std::pow(err, -0.2) : kMaxFactor;
       if (clipped) {
         // A step shortened to land on t_stop says nothing against the longer step
@@ -243,6 +250,26 @@ void DormandPrince54Integrator::DoStep(double t_stop) {
       throw SimulationError(s.str(), t, system().GetPath());
     }
     h_next_ = std::max(h_needed, h_min);
+  }
+}
+
+}  // namespace rled
+
+namespace rled {
+
+void DormandPrince54Integrator::DoCalcDenseOutput(double t, Eigen::Ref<Eigen::VectorXd> x) const {
+  // After the accepted step, x0_ and x1_ hold its ends and k3_..k6_ its stages; FSAL
+  // swapped the first stage f(t0, x0) into k7_ and f(t1, x1) into k1_.
+  const double h = h_last_;
+  const double theta = h > 0.0 ? (t - dense_output_start()) / h : 1.0;
+  const double theta1 = 1.0 - theta;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double f0 = k7_[i], f1 = k1_[i];
+    const double diff = x1_[i] - x0_[i];
+    const double bspl = h * f0 - diff;
+    const double r4 = diff - h * f1 - bspl;
+    const double r5 = h * (d1 * f0 + d3 * k3_[i] + d4 * k4_[i] + d5 * k5_[i] + d6 * k6_[i] + d7 * f1);
+    x[i] = x0_[i] + theta * (diff + theta1 * (bspl + theta * (r4 + theta1 * r5)));
   }
 }
 

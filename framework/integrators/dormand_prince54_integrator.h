@@ -40,12 +40,16 @@ class DormandPrince54Integrator final : public Integrator {
   /// "dopri54".
   std::string name() const override;
   bool is_error_controlled() const override { return true; }
+  /// Hairer's order-4 continuous extension of DOPRI5 (Hairer, Nørsett & Wanner I,
+  /// §II.6, the dense output of the code DOPRI5), from the stages of the last step.
+  bool supports_dense_output() const override { return true; }
   const ErrorControlOptions& options() const { return options_; }
 
  private:
   void DoInitialize() override;
   void DoReset() override;
   void DoStep(double t_stop) override;
+  void DoCalcDenseOutput(double t, Eigen::Ref<Eigen::VectorXd> x) const override;
 
   // Hairer's starting step (Hairer, Nørsett & Wanner I, §II.4) from (t, x0_, k1_),
   // limited to `max_h`.
@@ -67,6 +71,7 @@ class DormandPrince54Integrator final : public Integrator {
   // time and state, saved from the previous step's last stage.
   bool fsal_valid_ = false;
   double t_last_ = 0.0;
+  double h_last_ = 0.0;  // the last accepted step, from t_last_ − h_last_ to t_last_
   double smallest_step_ = 0.0;
   double largest_step_ = 0.0;
   long non_finite_rejections_ = 0;

@@ -24,11 +24,41 @@ void Integrator::Initialize(const System& system, Context* context) {
   num_states_ = system.num_continuous_states();
   statistics_ = {};  // `extra` too: DoInitialize() names them again
   last_non_finite_ = {};
+  dense_start_ = dense_end_ = std::numeric_limits<double>::quiet_NaN();
   DoInitialize();
+}
+
+void Integrator::Reset() {
+  dense_start_ = dense_end_ = std::numeric_limits<double>::quiet_NaN();
+  DoReset();
+}
+
+void Integrator::CalcDenseOutput(double t, Eigen::Ref<Eigen::VectorXd> x) const {
+  if (!supports_dense_output()) {
+    throw std::logic_error("Integrator '" + name() + "': CalcDenseOutput() without dense output");
+  }
+  if (!(dense_start_ <= dense_end_)) {
+    throw std::logic_error("Integrator '" + name() + "': CalcDenseOutput() with no accepted step to interpolate");
+  }
+  if (!(t >= dense_start_ && t <= dense_end_)) {
+    throw std::out_of_range("Integrator '" + name() + "': CalcDenseOutput(" + FormatNumber(t) +
+                            ") outside the last step [" + FormatNumber(dense_start_) + ", " +
+                            FormatNumber(dense_end_) + "]");
+  }
+  if (x.size() != num_states_) {
+    throw std::invalid_argument("Integrator '" + name() + "': CalcDenseOutput() into " +
+                                std::to_string(x.size()) + " elements, the state has " + std::to_string(num_states_));
+  }
+  DoCalcDenseOutput(t, x);
+}
+
+void Integrator::DoCalcDenseOutput(double /*t*/, Eigen::Ref<Eigen::VectorXd> /*x*/) const {
+  throw std::logic_error("Integrator '" + name() + "': DoCalcDenseOutput() not implemented");
 }
 
 void Integrator::Step(double t_stop) {
   if (system_ == nullptr) throw std::logic_error("Integrator '" + name() + "': Step() before Initialize()");
+  dense_start_ = dense_end_ = std::numeric_limits<double>::quiet_NaN();
   if (!(t_stop > context_->get_time())) {
     throw std::invalid_argument("Integrator '" + name() + "': Step(" + FormatNumber(t_stop) +
                                 ") does not lie after the current time " + FormatNumber(context_->get_time()));
@@ -64,6 +94,8 @@ std::string Integrator::DescribeNonFiniteDerivative(const NonFiniteDerivative& b
 }
 
 void Integrator::AcceptStep(double t, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  // The interpolant covers [dense_start_, t] when the method set its start.
+  dense_end_ = dense_start_ <= t ? t : std::numeric_limits<double>::quiet_NaN();
   context_->SetTime(t);
   context_->get_mutable_continuous_state() = x;
   ++statistics_.steps;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,12 +47,24 @@ class Integrator {
   /// values (which allocates nothing).
   void Initialize(const System& system, Context* context);
   /// Forgets history after a discontinuity at the context's current time and state.
-  void Reset() { DoReset(); }
+  /// Also ends the validity of CalcDenseOutput().
+  void Reset();
 
   /// Advances the context from its time t toward `t_stop` > t by one step, never
   /// past it; on return the context holds the new time and state (t_stop exactly
   /// when the step reaches it).
   void Step(double t_stop);
+
+  /// True when CalcDenseOutput() can interpolate within the last accepted step.
+  virtual bool supports_dense_output() const { return false; }
+  /// The continuous state at `t` inside the last accepted step [t_prev, t_new] (the
+  /// method's own interpolant: CVODE's Nordsieck history, Dormand–Prince's order-4
+  /// continuous extension), written into `x` (num_continuous_states() elements).
+  /// Valid after a Step() that accepted a step and until the next Step(), Reset() or
+  /// Initialize(); reads no context and evaluates no derivative; allocates nothing.
+  /// Throws std::logic_error when the integrator has no dense output or no step to
+  /// interpolate, std::out_of_range when `t` lies outside the last step.
+  void CalcDenseOutput(double t, Eigen::Ref<Eigen::VectorXd> x) const;
 
   const IntegratorStatistics& get_statistics() const { return statistics_; }
   bool is_initialized() const { return system_ != nullptr; }
@@ -62,6 +75,13 @@ class Integrator {
   virtual void DoInitialize() {}
   virtual void DoReset() {}
   virtual void DoStep(double t_stop) = 0;
+  /// For integrators whose supports_dense_output() is true: the state at `t`, which
+  /// CalcDenseOutput() has checked to lie in [dense_output_start(), the context's time].
+  virtual void DoCalcDenseOutput(double t, Eigen::Ref<Eigen::VectorXd> x) const;
+  /// Integrators with dense output call this when a step from `t_start` is accepted
+  /// (before AcceptStep()), or with NaN when the last step cannot be interpolated.
+  void set_dense_output_start(double t_start) { dense_start_ = t_start; }
+  double dense_output_start() const { return dense_start_; }
 
   /// xdot = f(t, x): sets the context's time and continuous state, evaluates, counts,
   /// and checks that every derivative is finite; throws an rled::SimulationError
@@ -105,6 +125,9 @@ class Integrator {
   int num_states_ = 0;
   IntegratorStatistics statistics_;
   NonFiniteDerivative last_non_finite_;
+  // Start of the last accepted step that CalcDenseOutput() may interpolate; NaN: none.
+  double dense_start_ = std::numeric_limits<double>::quiet_NaN();
+  double dense_end_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Fixed-step methods share a step size h; a step is min(h, t_stop − t).

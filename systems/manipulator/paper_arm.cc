@@ -48,13 +48,4 @@ GeometricInverseKinematics MakeInverseKinematics(const GeometricIkOptions& optio
   return GeometricInverseKinematics(DhTable(), Eigen::Isometry3d::Identity(), options);
 }
 
-std::array<MotorParameters, kNumJoints> Motors() {
-  std::array<MotorParameters, kNumJoints> motors{};
-  for (size_t i = 0; i < kNumJoints; ++i) {
-    motors[i] = MotorParameters{kResistance[i], kInductance[i], kTorqueConstant[i],
-                                BackEmfConstant(static_cast<int>(i)), kMaxVoltage[i]};
-  }
-  return motors;
-}
-
 }  // namespace rled::manipulator::paper_arm

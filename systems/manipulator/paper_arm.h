@@ -25,21 +25,12 @@ inline constexpr std::array<double, kNumJoints> kAlpha = {std::numbers::pi / 2, 
 inline constexpr std::array<double, kNumJoints> kLinkMass = {4.0, 4.0, 3.0, 2.0, 0.0, 1.5};         ///< kg
 inline constexpr std::array<double, kNumJoints> kLinkRadius = {0.07, 0.06, 0.04, 0.04, 0.0, 0.04};  ///< m
 
-// Joints and motors, MODEL.md §2.
+// Joints, MODEL.md §2. The motors' armature table (R, L, K_t, K_v, V_max) is not here: its
+// one source is actuators::PaperMotorParameters() (systems/actuators/dc_motor_parameters.h),
+// which the blocks and scenarios use; this library does not depend on actuators.
 inline constexpr std::array<double, kNumJoints> kRotorInertia = {1.7, 1.7, 0.2, 0.2, 0.2, 0.2};  ///< kg·m² (MM)
 inline constexpr std::array<double, kNumJoints> kViscousFriction = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};  ///< N·m·s/rad (D) [chosen]
-inline constexpr std::array<double, kNumJoints> kResistance = {2.0, 2.0, 1.4, 0.07, 0.07, 0.07};       ///< Ω (R)
-inline constexpr std::array<double, kNumJoints> kInductance = {1.5e-3, 1.5e-3, 1.8e-3, 0.06e-3, 0.06e-3, 0.06e-3};  ///< H (L)
-inline constexpr std::array<double, kNumJoints> kTorqueConstant = {33.0, 33.0, 15.0, 2.9, 2.9, 2.9};  ///< N·m/A (K_t)
-inline constexpr std::array<double, kNumJoints> kBackEmfConstantPerRpm = {3.8, 3.8, 1.7, 0.34, 0.34, 0.34};  ///< V/rpm
-inline constexpr std::array<double, kNumJoints> kMaxVoltage = {100.0, 100.0, 100.0, 24.0, 24.0, 24.0};  ///< V
-
 inline constexpr double kGravity = 9.81;  ///< m/s², along −z0 [chosen]
-
-/// K_v in V·s/rad: K_v[V/rpm] · 60/(2π) (MODEL.md §2).
-inline constexpr double BackEmfConstant(int joint) {
-  return kBackEmfConstantPerRpm[static_cast<size_t>(joint)] * 60.0 / (2.0 * std::numbers::pi);
-}
 
 /// The standard DH rows (no joint offsets).
 std::vector<DhParameters> DhTable();
@@ -53,15 +44,5 @@ Chain MakeChain();
 
 /// The paper's geometric inverse kinematics for this arm (MODEL.md §1).
 GeometricInverseKinematics MakeInverseKinematics(const GeometricIkOptions& options = {});
-
-/// One DC motor of MODEL.md §2, in SI units.
-struct MotorParameters {
-  double resistance;         ///< Ω
-  double inductance;         ///< H
-  double torque_constant;    ///< N·m/A
-  double back_emf_constant;  ///< V·s/rad
-  double max_voltage;        ///< V
-};
-std::array<MotorParameters, kNumJoints> Motors();
 
 }  // namespace rled::manipulator::paper_arm

@@ -95,6 +95,26 @@ TEST(RledSimulateTest, BadScenarioFileIsAnErrorWithFileLineAndKey) {
   EXPECT_THAT(output, ::testing::HasSubstr("bad.yaml:3: controller.phi: must be positive, got -1"));
 }
 
+TEST(RledSimulateTest, BaselineControllerScenarioRunsAndIsSavedAsRun) {
+  const fs::path dir = TempDir("simulate_pid");
+  WriteFile(dir / "pid.yaml", "name: pid\ncontroller:\n  type: pid\n  pid:\n    kd: [3, 3, 3, 3, 3, 3]\n");
+  std::string output;
+  ASSERT_EQ(RunRled("simulate " + (dir / "pid.yaml").string() + " --duration 0.3 --no-figures --out " +
+                        (dir / "out").string(),
+                    &output),
+            0)
+      << output;
+  std::ifstream saved(dir / "out" / "scenario.yaml");
+  std::stringstream text;
+  text << saved.rdbuf();
+  EXPECT_THAT(text.str(), ::testing::HasSubstr("type: pid"));
+  EXPECT_THAT(text.str(), ::testing::HasSubstr("kd: [3, 3, 3, 3, 3, 3]"));
+  std::ifstream json_file(dir / "out" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  EXPECT_TRUE(summary["ok"].get<bool>());
+  EXPECT_EQ(summary["beta_hat_final"].get<double>(), 0.0);
+}
+
 TEST(RledDiagramTest, PrintsTheReferenceDiagramAsGraphviz) {
   std::string output;
   ASSERT_EQ(RunRled("diagram", &output), 0) << output;

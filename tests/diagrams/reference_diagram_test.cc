@@ -57,6 +57,32 @@ TEST(ReferenceDiagramTest, JerkAndNoiseOptionsAddTheirWires) {
   EXPECT_NO_THROW(built.diagram->GetSubsystemByName("w_R_total"));
 }
 
+TEST(ReferenceDiagramTest, BaselineControllersReplaceTheAsmcBlock) {
+  Scenario s = PaperScenario();
+  s.controller_type = ControllerType::kPid;
+  const ReferenceDiagram pid = BuildReferenceDiagram(s);
+  EXPECT_EQ(pid.controller, nullptr);
+  ASSERT_NE(pid.voltage_controller, nullptr);
+  EXPECT_EQ(pid.voltage_controller->GetPath(), "rled/controller");
+  EXPECT_NO_THROW(pid.diagram->GetSubsystemByName("sliding_variable"));
+  EXPECT_THROW(pid.diagram->GetSubsystemByName("voltage_clip"), std::exception);
+  // State: q, q̇ (12), i (6), the PID's ∫e (6); no β̂.
+  EXPECT_EQ(pid.diagram->num_continuous_states(), 24);
+
+  s.controller_type = ControllerType::kComputedTorque;
+  s.controller.clip_voltage = true;
+  s.controller.sample_period = 1e-3;
+  const ReferenceDiagram ctc = BuildReferenceDiagram(s);
+  EXPECT_EQ(ctc.diagram->num_continuous_states(), 18);  // no controller state
+  EXPECT_NO_THROW(ctc.diagram->GetSubsystemByName("voltage_clip"));
+  EXPECT_NO_THROW(ctc.diagram->GetSubsystemByName("voltage_hold"));
+  const std::string dot = ctc.diagram->GetGraphvizString();
+  EXPECT_THAT(dot, HasSubstr("current"));
+
+  const ReferenceDiagram asmc = BuildReferenceDiagram(PaperScenario());
+  EXPECT_EQ(asmc.voltage_controller, asmc.controller);
+}
+
 TEST(ReferenceDiagramTest, BadScenarioIsRejected) {
   Scenario s = PaperScenario();
   s.robot.model = "puma";

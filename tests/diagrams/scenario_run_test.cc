@@ -1,5 +1,6 @@
 #include "rled/diagrams/scenario_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -9,6 +10,11 @@
 
 namespace rled::diagrams {
 namespace {
+
+// Windows of the two-run tests (s of simulated time), chosen for speed: measured in
+// docs/reproduction.md.
+constexpr double kChatteringWindow = 0.03;
+constexpr double kAgreementWindow = 1.0;
 
 int Column(const VectorLog& log, const std::string& name) {
   const auto& names = log.column_names();
@@ -70,11 +76,215 @@ TEST(ScenarioRunTest, FullPaperRunReproducesThePapersClaims) {
   // β̂ constant after reaching (52).
   EXPECT_GT(m.beta_hat_final, 1e4);
   EXPECT_EQ(m.beta_hat_change_after_reaching, 0.0);
-  // End-effector errors of the order the paper reports (0.01 mm, 4e-4).
+  // ... and at every logged sample of the window, not only at its maximum.
+  const VectorLog& log = result.timeseries;
+  const int e_inf = Column(log, "e_inf"), s_inf = Column(log, "s_inf"), beta = Column(log, "beta_hat");
+  int steady_samples = 0;
+  for (int k = 0; k < log.num_samples(); ++k) {
+    if (log.time(k) >= m.reaching_time_s) {
+      ASSERT_LE(log.data()(s_inf, k), s.controller.phi) << "t = " << log.time(k);
+      ASSERT_EQ(log.data()(beta, k), m.beta_hat_final) << "t = " << log.time(k);
+    }
+    if (log.time(k) >= s.steady_from_s) {
+      ASSERT_LE(log.data()(e_inf, k), m.e_bound_rad) << "t = " << log.time(k);
+      ++steady_samples;
+    }
+  }
+  EXPECT_GT(steady_samples, 4000);
+  // End-effector errors of the order the paper reports, asserted as orders of magnitude:
+  // position about 0.01 mm (measured 0.022 mm), so between 1e-3 and 0.1 mm; each axis
+  // error about 4e-4 (measured 7e-5 to 9e-5: a factor 5 below), so between 4e-5 and 4e-3.
   EXPECT_LT(m.max_position_error_steady_mm, 0.1);
-  EXPECT_LT(m.max_orientation_error_steady.maxCoeff(), 2e-3);
-  // Voltages under V_max in the reference run.
+  EXPECT_GT(m.max_position_error_steady_mm, 1e-3);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_LT(m.max_orientation_error_steady[a], 4e-3) << "axis " << a;
+    EXPECT_GT(m.max_orientation_error_steady[a], 4e-5) << "axis " << a;
+  }
+  // Voltages under V_max in the reference run, and smooth: the sat law's total variation
+  // is of the order of the voltages' own swing (tens of V over 8 s).
   for (int j = 0; j < 6; ++j) EXPECT_LT(m.peak_voltage_V[j], m.voltage_limit_V[j]) << "joint " << j + 1;
+  EXPECT_LT(m.chattering_index, 200.0);
+}
+
+// Total variation of v per second over t >= from (V/s), summed over the joints.
+double ChatteringIndexFrom(const VectorLog& log, double from) {
+  const int v = Column(log, "v_1");
+  double total = 0.0, t0 = -1.0, t1 = 0.0;
+  for (int k = 1; k < log.num_samples(); ++k) {
+    if (log.time(k - 1) < from) continue;
+    if (t0 < 0) t0 = log.time(k - 1);
+    t1 = log.time(k);
+    total += (log.data().col(k).segment<6>(v) - log.data().col(k - 1).segment<6>(v)).cwiseAbs().sum();
+  }
+  return total / (t1 - t0);
+}
+
+// The paper's Fig. 12 claim: with sat(s/Φ) (51)/(52) the voltages are smooth; with sgn(s)
+// (45)/(48) they chatter. The same scenario, law kAsmc vs kAsmcBoundaryLayer. CVODE cannot
+// integrate the sgn law (CV_TOO_MUCH_WORK at t = 1.8 ms, steps of 4e-11 s), so it runs with
+// RK4 at 1 µs (its chattering is then that of a 1 MHz switch), and the sat law with CVODE
+// (RK4 would need steps under 5e-8 s in the layer). Both start from β̂(0) = 3.3e5, about the
+// reference run's adapted value, so that the layer is reached within 1 ms and a 30 ms window
+// shows the steady behaviour; the index is taken over [10, 30] ms, after the initial kick
+// (docs/reproduction.md).
+TEST(ScenarioRunTest, SatLawChattersFarLessThanSgnLaw) {
+  Scenario sat = PaperScenario();
+  sat.duration_s = kChatteringWindow;
+  sat.steady_from_s = 0.5 * kChatteringWindow;
+  sat.log_period_s = 1e-4;
+  sat.controller.beta_hat_initial = 3.3e5;
+  Scenario sgn = sat;
+  sgn.controller.law = controllers::SlidingModeLaw::kAsmc;
+  sgn.integrator = "rk4";
+  sgn.integrator_settings.step_size = 1e-6;
+  const ScenarioResult with_sat = RunScenario(sat);
+  const ScenarioResult with_sgn = RunScenario(sgn);
+  PrintSummary(with_sat.summary);
+  PrintSummary(with_sgn.summary);
+  EXPECT_TRUE(with_sgn.timeseries.data().allFinite());
+  const double sat_index = ChatteringIndexFrom(with_sat.timeseries, 0.01);
+  const double sgn_index = ChatteringIndexFrom(with_sgn.timeseries, 0.01);
+  std::printf("chattering index over [0.01, %g] s: sat %.4g V/s, sgn %.4g V/s\n", kChatteringWindow, sat_index,
+              sgn_index);
+  EXPECT_GT(sgn_index, 50.0 * sat_index);
+  // Both track inside the paper's bound: the difference is in the voltages.
+  EXPECT_LT(with_sat.summary.max_e_inf_steady_rad, with_sat.summary.e_bound_rad);
+}
+
+// Two integrations of the same run agree: CVODE BDF at the default tolerances (rtol 1e-6,
+// atol 1e-9) against rtol 1e-9, atol 1e-12, through reaching and into the layer.
+TEST(ScenarioRunTest, TightToleranceRunAgreesWithTheDefaultOne) {
+  Scenario loose = PaperScenario();
+  loose.duration_s = kAgreementWindow;
+  loose.steady_from_s = 0.5 * kAgreementWindow;
+  Scenario tight = loose;
+  tight.integrator_settings.relative_tolerance = 1e-9;
+  tight.integrator_settings.absolute_tolerance = 1e-12;
+  const ScenarioResult a = RunScenario(loose);
+  const ScenarioResult b = RunScenario(tight);
+  PrintSummary(a.summary);
+  PrintSummary(b.summary);
+  const VectorLog& la = a.timeseries;
+  const VectorLog& lb = b.timeseries;
+  ASSERT_EQ(la.num_samples(), lb.num_samples());
+  double max_dq = 0.0;
+  const int q = Column(la, "q_1");
+  for (int k = 0; k < la.num_samples(); ++k) {
+    ASSERT_EQ(la.time(k), lb.time(k));
+    max_dq = std::max(max_dq, (la.data().col(k).segment<6>(q) - lb.data().col(k).segment<6>(q)).cwiseAbs().maxCoeff());
+  }
+  const double dbeta = std::abs(a.summary.beta_hat_final - b.summary.beta_hat_final);
+  std::printf("max |q_a - q_b| = %.3g rad, |beta_a - beta_b| = %.3g (%.3g relative)\n", max_dq, dbeta,
+              dbeta / b.summary.beta_hat_final);
+  EXPECT_LT(max_dq, 1e-5);  // a tenth of the tracking bound Φ/λ²
+  EXPECT_LT(dbeta, 1e-4 * b.summary.beta_hat_final);
+  EXPECT_NEAR(a.summary.reaching_time_s, b.summary.reaching_time_s, 5e-3);
+}
+
+// Scenario options of issue 4, each in a short run.
+ScenarioResult ShortRun(Scenario s, double duration = 0.3) {
+  s.duration_s = duration;
+  s.steady_from_s = 0.5 * duration;
+  return RunScenario(s);
+}
+
+TEST(ScenarioRunTest, SeededNoiseOnBothDisturbancesIsDeterministicAndChangesTheRun) {
+  Scenario s = PaperScenario();
+  for (DisturbanceSpec* d : {&s.arm_disturbance, &s.motor_disturbance}) {
+    d->noise = true;
+    d->noise_options.rms = Eigen::VectorXd::Constant(6, 0.3);
+    d->noise_options.f_max_hz = 20.0;
+    d->noise_options.seed = 42;
+  }
+  s.motor_disturbance.noise_options.seed = 43;
+  const ScenarioResult a = ShortRun(s), b = ShortRun(s), plain = ShortRun(PaperScenario());
+  EXPECT_TRUE(a.timeseries.data().allFinite());
+  EXPECT_EQ(a.timeseries.data(), b.timeseries.data());  // same seeds, same run
+  EXPECT_NE(a.summary.beta_hat_final, plain.summary.beta_hat_final);
+  s.arm_disturbance.noise_options.seed = 7;
+  EXPECT_NE(ShortRun(s).summary.beta_hat_final, a.summary.beta_hat_final);
+}
+
+TEST(ScenarioRunTest, EveryControllerModelRuns) {
+  for (const auto model : {controllers::ControllerModel::kNone, controllers::ControllerModel::kFull}) {
+    Scenario s = PaperScenario();
+    s.controller.model = model;
+    // The full f̂3 seen through B̂3 = (1 + 0.4 sin 10t) B3 over-compensates as the literal
+    // reading does and diverges at 0.34 s (docs/reproduction.md); with an exact B̂3 it tracks.
+    if (model == controllers::ControllerModel::kFull) s.controller.input_matrix_error_amplitude = 0.0;
+    const ScenarioResult r = ShortRun(s);
+    PrintSummary(r.summary);
+    EXPECT_TRUE(r.timeseries.data().allFinite()) << controllers::ModelName(model);
+    EXPECT_GT(r.summary.beta_hat_final, 0.0);
+  }
+}
+
+TEST(ScenarioRunTest, InputMatrixErrorAmplitudeAndFrequencyReachTheController) {
+  Scenario exact = PaperScenario();
+  exact.controller.input_matrix_error_amplitude = 0.0;
+  Scenario slow = PaperScenario();
+  slow.controller.input_matrix_error_frequency = 1.0;
+  const ScenarioResult a = ShortRun(exact), b = ShortRun(slow), paper = ShortRun(PaperScenario());
+  EXPECT_NE(a.summary.beta_hat_final, paper.summary.beta_hat_final);
+  EXPECT_NE(b.summary.beta_hat_final, paper.summary.beta_hat_final);
+  EXPECT_TRUE(a.timeseries.data().allFinite() && b.timeseries.data().allFinite());
+}
+
+TEST(ScenarioRunTest, ClippedVoltageStaysWithinVmax) {
+  Scenario s = PaperScenario();
+  s.controller.clip_voltage = true;
+  s.motors.V_max = Eigen::VectorXd::Constant(6, 2.0);  // below the unclipped peaks of the first 0.3 s (3.7 V)
+  const ScenarioResult r = ShortRun(s);
+  PrintSummary(r.summary);
+  EXPECT_TRUE(r.timeseries.data().allFinite());
+  for (int j = 0; j < 6; ++j) EXPECT_LE(r.summary.peak_voltage_V[j], 2.0) << "joint " << j + 1;
+  EXPECT_EQ(r.summary.peak_voltage_V.maxCoeff(), 2.0);  // some joint needs more: it saturates
+}
+
+TEST(ScenarioRunTest, SampledAsmcHoldsItsVoltageBetweenSamples) {
+  Scenario s = PaperScenario();
+  s.controller.sample_period = 1e-4;
+  s.log_period_s = 5e-5;  // two log samples per controller sample
+  const ScenarioResult r = ShortRun(s, 0.05);
+  PrintSummary(r.summary);
+  const VectorLog& log = r.timeseries;
+  EXPECT_TRUE(log.data().allFinite());
+  EXPECT_GE(r.summary.statistics.discrete_updates, 500);
+  // The held v changes only at the samples: of every two log samples, at least one pair is
+  // equal (the logger at t_k sees the value held before the sample at t_k).
+  const int v = Column(log, "v_1");
+  int changes = 0;
+  for (int k = 1; k < log.num_samples(); ++k) changes += log.data()(v, k) != log.data()(v, k - 1);
+  EXPECT_LE(changes, log.num_samples() / 2 + 2);
+  EXPECT_GT(changes, 100);
+}
+
+TEST(ScenarioRunTest, BaselineControllersRunOnThePapersScenario) {
+  for (const auto type : {ControllerType::kPid, ControllerType::kComputedTorque}) {
+    Scenario s = PaperScenario();
+    s.controller_type = type;
+    const ScenarioResult r = ShortRun(s, 1.0);
+    PrintSummary(r.summary);
+    const VectorLog& log = r.timeseries;
+    EXPECT_TRUE(log.data().allFinite());
+    EXPECT_EQ(r.summary.beta_hat_final, 0.0);  // no adaptation: β̂ is logged as 0
+    // They track, if worse than the ASMC: joint errors well below the initial 0.6 rad.
+    EXPECT_LT(log.data().row(Column(log, "e_inf")).tail(100).maxCoeff(), 0.05);
+    EXPECT_GT(log.data().row(Column(log, "s_inf")).maxCoeff(), 0.0);  // s is computed
+  }
+}
+
+TEST(ScenarioRunTest, BaselineVoltageCanBeClippedAndSampled) {
+  Scenario s = PaperScenario();
+  s.controller_type = ControllerType::kComputedTorque;
+  s.controller.clip_voltage = true;
+  s.controller.sample_period = 1e-3;
+  s.motors.V_max = Eigen::VectorXd::Constant(6, 20.0);
+  const ScenarioResult r = ShortRun(s);
+  PrintSummary(r.summary);
+  EXPECT_TRUE(r.timeseries.data().allFinite());
+  for (int j = 0; j < 6; ++j) EXPECT_LE(r.summary.peak_voltage_V[j], 20.0) << "joint " << j + 1;
+  EXPECT_GE(r.summary.statistics.discrete_updates, 299);
 }
 
 TEST(ScenarioRunTest, LiteralBackEmfModelDivergesWithAnErrorNamingTimeAndJoint) {

@@ -59,6 +59,14 @@ TEST(ScenarioYamlTest, SaveThenLoadIsTheIdentity) {
   s.trajectory.kind = "segments";
   s.trajectory.segments = trajectories::PaperTrajectory().segments();
   s.output.directory = "out/with \"quotes\"";
+  s.controller_type = ControllerType::kComputedTorque;
+  s.pid.kp[2] = 123.456;
+  s.pid.back_emf_feedforward = false;
+  s.computed_torque.kd = 33.3;
+  s.motor_disturbance.noise = true;
+  s.motor_disturbance.noise_options.f_max_hz = 25.5;
+  s.controller.sample_period = 1e-4;
+  s.controller.clip_voltage = true;
   const Scenario back = ParseScenarioYaml(ScenarioToYaml(s), "saved.yaml", Scenario{}, {.require_every_key = true});
   EXPECT_TRUE(back == s) << JoinLines(ScenarioDifferences(back, s)) << ScenarioToYaml(s);
   EXPECT_FALSE(back == PaperScenario());
@@ -127,6 +135,88 @@ TEST(ScenarioYamlTest, OutOfRangeValueNamesFileLineAndKey) {
   EXPECT_THAT([] { ParseScenarioYaml("duration_s: 2\nsteady_from_s: 3\n", "steady.yaml"); },
               ThrowsMessage<std::invalid_argument>(
                   MatchesRegex("steady.yaml: scenario: steady_from_s: must be below duration_s = 2, got 3")));
+}
+
+// controller.type and the baselines' gains (issue 4: compare against the ASMC).
+TEST(ScenarioYamlTest, ControllerTypeAndBaselineGainsAreRead) {
+  const Scenario pid = ParseScenarioYaml(
+      "controller:\n  type: pid\n  pid:\n    kp: [1, 2, 3, 4, 5, 6]\n    back_emf_feedforward: false\n", "pid.yaml");
+  EXPECT_EQ(pid.controller_type, ControllerType::kPid);
+  EXPECT_EQ(pid.pid.kp, (Eigen::VectorXd(6) << 1, 2, 3, 4, 5, 6).finished());
+  EXPECT_EQ(pid.pid.ki, PidSpec{}.ki);  // from the base
+  EXPECT_FALSE(pid.pid.back_emf_feedforward);
+  const Scenario ctc = ParseScenarioYaml(
+      "controller:\n  type: computed_torque\n  computed_torque:\n    kp: 900\n    kd: 60\n    current_gain: 5\n",
+      "ctc.yaml");
+  EXPECT_EQ(ctc.controller_type, ControllerType::kComputedTorque);
+  EXPECT_EQ(ctc.computed_torque.kp, 900.0);
+  EXPECT_EQ(ctc.computed_torque.kd, 60.0);
+  EXPECT_EQ(ctc.computed_torque.current_gain, 5.0);
+  EXPECT_EQ(PaperScenario().controller_type, ControllerType::kAsmc);
+  EXPECT_THAT(ScenarioToYaml(ctc), ::testing::HasSubstr("type: computed_torque"));
+}
+
+TEST(ScenarioYamlTest, ControllerOptionsDisturbanceNoiseAndSamplingAreRead) {
+  const Scenario s = ParseScenarioYaml(
+      "disturbances:\n  w_A:\n    noise:\n      enabled: true\n      rms: [0.5, 0.5, 0.5, 0.1, 0.1, 0.1]\n"
+      "      f_max_hz: 50\n      seed: 7\ncontroller:\n  model: full\n  input_matrix_error_amplitude: 0.2\n"
+      "  input_matrix_error_frequency: 3\n  clip_voltage: true\n  sample_period: 1.0e-3\n",
+      "options.yaml");
+  EXPECT_TRUE(s.motor_disturbance.noise);
+  EXPECT_EQ(s.motor_disturbance.noise_options.rms[3], 0.1);
+  EXPECT_EQ(s.motor_disturbance.noise_options.f_max_hz, 50.0);
+  EXPECT_EQ(s.motor_disturbance.noise_options.seed, 7u);
+  EXPECT_FALSE(s.arm_disturbance.noise);
+  EXPECT_EQ(s.controller.model, controllers::ControllerModel::kFull);
+  EXPECT_EQ(s.controller.input_matrix_error_amplitude, 0.2);
+  EXPECT_EQ(s.controller.input_matrix_error_frequency, 3.0);
+  EXPECT_TRUE(s.controller.clip_voltage);
+  EXPECT_EQ(s.controller.sample_period, 1e-3);
+  for (const char* model : {"none", "back-emf-consistent", "back-emf-literal", "full"}) {
+    EXPECT_NO_THROW(ParseScenarioYaml(std::string("controller:\n  model: ") + model + "\n", "m.yaml")) << model;
+  }
+}
+
+TEST(ScenarioYamlTest, BadControllerAndDisturbanceKeysNameFileLineAndKey) {
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  type: lqr\n", "type.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "type.yaml:2: controller.type: must be one of asmc, pid, computed_torque, got 'lqr'")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  type: pid\n  pid:\n    kp: [1, 2, 3]\n", "kp.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("kp.yaml:4: controller.pid.kp: must have 6 entries, got 3")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  pid:\n    ki: [1, 1, 1, -1, 1, 1]\n", "ki.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("ki.yaml:3: controller.pid.ki\\[3\\]: must be >= 0, got -1")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  pid:\n    kdd: [1, 1, 1, 1, 1, 1]\n", "kdd.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("kdd.yaml:3: controller.pid.kdd: unknown key \\(known here: .*kd.*\\)")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  computed_torque:\n    current_gain: -2\n", "kc.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("kc.yaml:3: controller.computed_torque.current_gain: must be >= 0, got -2")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  model: exact\n", "model.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "model.yaml:2: controller.model: must be one of none, back-emf-consistent, back-emf-literal, full, "
+                  "got 'exact'")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  input_matrix_error_amplitude: 1.5\n", "amp.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "amp.yaml:2: controller.input_matrix_error_amplitude: must be in \\(-1, 1\\).*, got 1.5")));
+  EXPECT_THAT([] { ParseScenarioYaml("controller:\n  sample_period: -1e-3\n", "ts.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("ts.yaml:2: controller.sample_period: must be >= 0, got -0.001")));
+  EXPECT_THAT([] { ParseScenarioYaml("disturbances:\n  w_R:\n    noise:\n      rms: [1, 1]\n", "rms.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("rms.yaml:4: disturbances.w_R.noise.rms: must have 6 entries, got 2")));
+  EXPECT_THAT([] { ParseScenarioYaml("disturbances:\n  w_A:\n    noise:\n      seed: many\n", "seed.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("seed.yaml:4: disturbances.w_A.noise.seed: must be an integer, got 'many'")));
+  EXPECT_THAT(
+      [] {
+        ParseScenarioYaml("disturbances:\n  w_A:\n    noise:\n      enabled: true\n      f_min_hz: 20\n"
+                          "      f_max_hz: 10\n",
+                          "band.yaml");
+      },
+      ThrowsMessage<std::invalid_argument>(MatchesRegex(
+          "band.yaml: scenario: disturbances.w_A.noise.f_min_hz: must be below f_max_hz = 10, got 20")));
 }
 
 TEST(ScenarioYamlTest, BadYamlAndMissingFile) {

@@ -2,6 +2,7 @@
 foreach(name diagram diagram_builder leaf_system simulator)
   rled_add_test(${name}_test SOURCES ${name}_test.cc LIBS rled::framework GTest::gmock)
 endforeach()
+rled_add_test(simulator_dense_output_test SOURCES simulator_dense_output_test.cc LIBS rled::framework)
 add_subdirectory(integrators)
 add_subdirectory(primitives)
 rled_add_test(simulator_allocation_test

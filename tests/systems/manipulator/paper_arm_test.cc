@@ -28,15 +28,8 @@ TEST(PaperArmTest, LinkInertiasAreTheCylinders) {
   EXPECT_EQ(links[5].center_of_mass, Eigen::Vector3d(0, 0, -0.1465));
 }
 
-TEST(PaperArmTest, BackEmfConstantsInSiUnitsMatchTheTable) {
-  const double expected[] = {36.287, 36.287, 16.234, 3.2468, 3.2468, 3.2468};
-  const auto motors = paper_arm::Motors();
-  for (int i = 0; i < 6; ++i) {
-    EXPECT_NEAR(motors[static_cast<size_t>(i)].back_emf_constant, expected[i], 5e-4 * expected[i]) << i;
-  }
-  EXPECT_EQ(motors[3].inductance, 0.06e-3);
-  EXPECT_EQ(motors[0].torque_constant, 33.0);
-}
+// The motor table (R, L, K_t, K_v, V_max) has one source, actuators::PaperMotorParameters(),
+// checked against MODEL.md §2 in tests/systems/actuators/dc_motor_parameters_test.cc.
 
 TEST(PaperArmTest, ChainCarriesRotorInertiaFrictionAndGravity) {
   const Chain chain = paper_arm::MakeChain();

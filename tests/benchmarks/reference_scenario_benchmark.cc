@@ -1,0 +1,177 @@
+// The paper's reference scenario (MODEL.md §4, PaperScenario()) end to end, per
+// integrator setting, and the controller's cost per evaluation with the reference it
+// needs: law (55) without jerk against (51) with jerk.
+//
+// Reported per run: CPU time (this thread; less noisy than wall time on a shared
+// machine), the real-time factor on CPU time ("rtf_cpu"), integrator steps, f
+// evaluations, and "max_dq_rad": the largest joint-angle difference over the common
+// log samples against a tight run (cvode-bdf rtol 1e-10, atol 1e-13) made once at
+// start-up. A run that fails reports its error as the benchmark's error.
+//
+// Duration: RLED_BENCH_DURATION (s of simulated time, default 8). The ctest smoke run
+// (--benchmark_min_time=0.001) sets it to 0.5 s so that it stays about a second.
+
+#include <benchmark/benchmark.h>
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "rled/diagrams/reference_diagram.h"
+#include "rled/diagrams/scenario.h"
+#include "rled/diagrams/scenario_run.h"
+#include "rled/framework/integrators/integrator_factory.h"
+#include "rled/framework/simulator.h"
+
+namespace rled {
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double Duration() {
+  const char* text = std::getenv("RLED_BENCH_DURATION");
+  return text != nullptr ? std::atof(text) : 8.0;
+}
+
+diagrams::Scenario MakeScenario(const std::string& integrator, double rtol, double atol) {
+  diagrams::Scenario s = diagrams::PaperScenario();
+  s.integrator = integrator;
+  s.integrator_settings.relative_tolerance = rtol;
+  s.integrator_settings.absolute_tolerance = atol;
+  s.duration_s = Duration();
+  s.steady_from_s = std::min(s.steady_from_s, 0.5 * s.duration_s);
+  return s;
+}
+
+struct Outcome {
+  VectorLog log{diagrams::ReferenceLogLayout::kSize};  // the raw logger record
+  SimulatorStatistics statistics;
+};
+
+// RunScenario() without the reductions, with the publishing mode chosen.
+Outcome Simulate(const diagrams::Scenario& scenario, bool interpolate) {
+  diagrams::ReferenceDiagram built = diagrams::BuildReferenceDiagram(scenario);
+  Simulator simulator(*built.diagram);
+  simulator.SetIntegrator(MakeIntegrator(scenario.integrator, scenario.integrator_settings));
+  simulator.set_publish_by_interpolation(interpolate);
+  built.logger->FindMutableLog(*built.diagram, &simulator.get_mutable_context())
+      .Reserve(static_cast<int>(scenario.duration_s / scenario.log_period_s) + 2);
+  simulator.AdvanceTo(scenario.duration_s);
+  Outcome out;
+  out.log = built.logger->FindLog(*built.diagram, simulator.get_context());
+  out.statistics = simulator.get_statistics();
+  return out;
+}
+
+// q is the first six elements of the raw log (ReferenceLogLayout::kQ = 0).
+double MaxJointDifference(const VectorLog& a, const VectorLog& b) {
+  const int n = std::min(a.num_samples(), b.num_samples());
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k) {
+    if (a.time(k) != b.time(k)) return std::nan("");
+    worst = std::max(worst, (a.sample(k).head<6>() - b.sample(k).head<6>()).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+const VectorLog& TightRun() {
+  // Made once, on first use (at start-up of the first benchmark); a function-local
+  // static, read-only after construction.
+  static const VectorLog log = [] {
+    const double t0 = ThreadCpuSeconds();
+    Outcome r = Simulate(MakeScenario("cvode-bdf", 1e-10, 1e-13), /*interpolate=*/false);
+    std::fprintf(stderr, "tight run (cvode-bdf rtol 1e-10, atol 1e-13, %.3g s, stopping at samples): %ld steps, %.3f s CPU\n",
+                 Duration(), r.statistics.steps, ThreadCpuSeconds() - t0);
+    return r.log;
+  }();
+  return log;
+}
+
+void BM_ReferenceScenario(benchmark::State& state, const std::string& integrator, double rtol, double atol,
+                          bool interpolate) {
+  const VectorLog& tight = TightRun();
+  const diagrams::Scenario scenario = MakeScenario(integrator, rtol, atol);
+  Outcome result;
+  double cpu = 0.0;
+  long runs = 0;
+  for (auto _ : state) {
+    const double t0 = ThreadCpuSeconds();
+    try {
+      result = Simulate(scenario, interpolate);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+    cpu += ThreadCpuSeconds() - t0;
+    ++runs;
+  }
+  const SimulatorStatistics& stats = result.statistics;
+  state.counters["rtf_cpu"] = scenario.duration_s / (cpu / static_cast<double>(runs));
+  state.counters["cpu_s"] = cpu / static_cast<double>(runs);
+  state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["f_evals"] = static_cast<double>(stats.derivative_evaluations);
+  state.counters["updates"] = static_cast<double>(stats.discrete_updates);
+  state.counters["max_dq_rad"] = MaxJointDifference(result.log, tight);
+}
+
+// "stop": every log sample ends a step (the Simulator's default); "dense": samples
+// are taken from CVODE's dense output (Simulator::set_publish_by_interpolation(true)).
+// dopri54 and the fixed-step methods are not listed: the loop is stiff in the boundary
+// layer and they do not finish in affordable time (docs/reproduction.md).
+BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_4_stop, "cvode-bdf", 1e-4, 1e-7, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_6_stop, "cvode-bdf", 1e-6, 1e-9, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_8_stop, "cvode-bdf", 1e-8, 1e-11, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_4_dense, "cvode-bdf", 1e-4, 1e-7, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_6_dense, "cvode-bdf", 1e-6, 1e-9, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_8_dense, "cvode-bdf", 1e-8, 1e-11, true)->Unit(benchmark::kMillisecond);
+
+// The controller's voltage output, which pulls the IK block's q_d, q̇_d, q̈_d (and q⃛_d
+// with jerk) and the arm's q̈, at times moving by 1 µs per evaluation so that no
+// per-context record serves a repeated time. Counter "ns_per_eval" (thread CPU).
+std::map<bool, double>& ControllerCosts() {
+  static std::map<bool, double> costs;  // only this benchmark's thread writes it
+  return costs;
+}
+
+void BM_ControllerEvaluation(benchmark::State& state) {
+  const bool with_jerk = state.range(0) != 0;
+  diagrams::Scenario scenario = diagrams::PaperScenario();
+  scenario.controller.use_reference_jerk = with_jerk;
+  diagrams::ReferenceDiagram built = diagrams::BuildReferenceDiagram(scenario);
+  auto context = built.diagram->CreateDefaultContext();
+  const Context& controller_context = built.diagram->GetSubsystemContext(*built.voltage_controller, *context);
+  const OutputPort& v_port = built.voltage_controller->get_output_port(0);
+  Eigen::VectorXd v(v_port.size());
+  double t = 1.0;
+  const double t0 = ThreadCpuSeconds();
+  long n = 0;
+  for (auto _ : state) {
+    t += 1e-6;
+    context->SetTime(t);
+    v_port.Calc(controller_context, v);
+    benchmark::DoNotOptimize(v.data());
+    ++n;
+  }
+  const double ns = 1e9 * (ThreadCpuSeconds() - t0) / static_cast<double>(n);
+  state.counters["ns_per_eval"] = ns;
+  ControllerCosts()[with_jerk] = ns;
+  if (ControllerCosts().size() == 2) {
+    state.counters["jerk_over_jerk_free"] = ControllerCosts()[true] / ControllerCosts()[false];
+  }
+}
+BENCHMARK(BM_ControllerEvaluation)->Arg(0)->Arg(1)->ArgName("with_jerk");
+
+}  // namespace
+}  // namespace rled
+
+BENCHMARK_MAIN();
