@@ -80,6 +80,7 @@ nlohmann::ordered_json SummaryJson(const diagrams::Scenario& scenario, const dia
         {"rejected_steps", s.rejected_steps},
         {"derivative_evaluations", s.derivative_evaluations},
         {"discrete_updates", s.discrete_updates},
+        {"integrator_resets", s.integrator_resets},
         {"extra", extra}}},
   };
   return j;

@@ -153,10 +153,19 @@ bool Diagram::DoHasPublishAt(double time, bool per_step) const {
   return false;
 }
 
+bool Diagram::DoPublishReadsInputsAt(double time, bool per_step) const {
+  for (const auto& system : systems_) {
+    if (system->DoHasPublishAt(time, per_step) && system->DoPublishReadsInputsAt(time, per_step)) return true;
+  }
+  return false;
+}
+
 void Diagram::DoPublish(const Context& context, bool per_step) const {
   const double t = context.get_time();
   if (!DoHasPublishAt(t, per_step)) return;
-  EvalAllOutputs(context);
+  // The blocks' inputs are the outputs of others: evaluate them, unless every handler
+  // due reads state only (e.g. a per-step divergence check after every step).
+  if (DoPublishReadsInputsAt(t, per_step)) EvalAllOutputs(context);
   for (std::size_t s = 0; s < systems_.size(); ++s) {
     if (systems_[s]->DoHasPublishAt(t, per_step)) systems_[s]->DoPublish(*context.subcontexts_[s], per_step);
   }

@@ -68,6 +68,7 @@ class Diagram final : public System {
   void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const override;
   void DoPublish(const Context& context, bool per_step) const override;
   bool DoHasPublishAt(double time, bool per_step) const override;
+  bool DoPublishReadsInputsAt(double time, bool per_step) const override;
 
   // Evaluates the given nodes of the evaluation order into the context's buffers.
   void EvalNodes(const Context& context, const std::vector<int>& nodes) const;

@@ -75,12 +75,19 @@ void LeafSystem::DeclarePeriodicDiscreteUpdate(double period, double offset, Dis
   periodic_updates_.push_back({period, offset, std::move(handler)});
 }
 
-void LeafSystem::DeclarePeriodicPublish(double period, double offset, PublishHandler handler) {
+namespace {
+bool ReadsInputs(const PortDependencies& reads) { return reads.all_inputs() || !reads.inputs().empty(); }
+}  // namespace
+
+void LeafSystem::DeclarePeriodicPublish(double period, double offset, PublishHandler handler,
+                                        PortDependencies reads) {
   CheckPeriod("DeclarePeriodicPublish", period, offset);
-  periodic_publishes_.push_back({period, offset, std::move(handler)});
+  periodic_publishes_.push_back({period, offset, std::move(handler), ReadsInputs(reads)});
 }
 
-void LeafSystem::DeclarePerStepPublish(PublishHandler handler) { per_step_publishes_.push_back(std::move(handler)); }
+void LeafSystem::DeclarePerStepPublish(PublishHandler handler, PortDependencies reads) {
+  per_step_publishes_.push_back({std::move(handler), ReadsInputs(reads)});
+}
 
 bool LeafSystem::HasDirectFeedthrough(int input, int output) const {
   get_input_port(input);  // range checks with a clear message
@@ -148,8 +155,20 @@ void LeafSystem::DoPublish(const Context& context, bool per_step) const {
     if (IsPeriodicTime(e.period, e.offset, t)) e.handler(context);
   }
   if (per_step) {
-    for (const auto& handler : per_step_publishes_) handler(context);
+    for (const auto& e : per_step_publishes_) e.handler(context);
   }
+}
+
+bool LeafSystem::DoPublishReadsInputsAt(double time, bool per_step) const {
+  if (per_step) {
+    for (const auto& e : per_step_publishes_) {
+      if (e.reads_inputs) return true;
+    }
+  }
+  for (const auto& e : periodic_publishes_) {
+    if (e.reads_inputs && IsPeriodicTime(e.period, e.offset, time)) return true;
+  }
+  return false;
 }
 
 bool LeafSystem::DoHasPublishAt(double time, bool per_step) const {

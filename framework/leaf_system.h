@@ -95,19 +95,26 @@ class LeafSystem : public System {
   }
 
   /// Every `period` seconds from `offset`, `handler` observes the context.
-  void DeclarePeriodicPublish(double period, double offset, PublishHandler handler);
+  /// `reads`: PortDependencies::StateOnly() promises that the handler reads no input
+  /// (in a diagram, inputs are then not evaluated for it, and would be stale).
+  void DeclarePeriodicPublish(double period, double offset, PublishHandler handler,
+                              PortDependencies reads = PortDependencies::AllInputs());
   template <class MySystem>
-  void DeclarePeriodicPublish(double period, double offset,
-                              void (MySystem::*handler)(const Context&) const) {
-    DeclarePeriodicPublish(period, offset, [handler](const Context& c) {
-      (static_cast<const MySystem&>(c.get_system()).*handler)(c);
-    });
+  void DeclarePeriodicPublish(double period, double offset, void (MySystem::*handler)(const Context&) const,
+                              PortDependencies reads = PortDependencies::AllInputs()) {
+    DeclarePeriodicPublish(
+        period, offset,
+        [handler](const Context& c) { (static_cast<const MySystem&>(c.get_system()).*handler)(c); },
+        std::move(reads));
   }
-  /// After initialization and after every integration step, `handler` observes.
-  void DeclarePerStepPublish(PublishHandler handler);
+  /// After initialization and after every integration step, `handler` observes
+  /// (`reads` as for DeclarePeriodicPublish).
+  void DeclarePerStepPublish(PublishHandler handler, PortDependencies reads = PortDependencies::AllInputs());
   template <class MySystem>
-  void DeclarePerStepPublish(void (MySystem::*handler)(const Context&) const) {
-    DeclarePerStepPublish([handler](const Context& c) { (static_cast<const MySystem&>(c.get_system()).*handler)(c); });
+  void DeclarePerStepPublish(void (MySystem::*handler)(const Context&) const,
+                             PortDependencies reads = PortDependencies::AllInputs()) {
+    DeclarePerStepPublish([handler](const Context& c) { (static_cast<const MySystem&>(c.get_system()).*handler)(c); },
+                          std::move(reads));
   }
 
   /// A per-context value of type T (copied from `initial` into every new context);
@@ -131,6 +138,11 @@ class LeafSystem : public System {
     double period;
     double offset;
     PublishHandler handler;
+    bool reads_inputs;
+  };
+  struct PerStepPublish {
+    PublishHandler handler;
+    bool reads_inputs;
   };
 
   std::unique_ptr<Context> DoMakeContext() const final;
@@ -141,6 +153,7 @@ class LeafSystem : public System {
   void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const final;
   void DoPublish(const Context& context, bool per_step) const final;
   bool DoHasPublishAt(double time, bool per_step) const final;
+  bool DoPublishReadsInputsAt(double time, bool per_step) const final;
   void CheckPeriod(const char* what, double period, double offset) const;
 
   std::vector<OutputCalc> output_calcs_;
@@ -150,7 +163,7 @@ class LeafSystem : public System {
   Eigen::VectorXd initial_discrete_;
   std::vector<PeriodicUpdate> periodic_updates_;
   std::vector<PeriodicPublish> periodic_publishes_;
-  std::vector<PublishHandler> per_step_publishes_;
+  std::vector<PerStepPublish> per_step_publishes_;
   std::vector<std::any> records_;
 };
 

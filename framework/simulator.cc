@@ -66,6 +66,7 @@ void Simulator::Initialize() {
   WallClock clock(&wall_time_s_);
   wall_time_s_ = 0.0;
   discrete_updates_ = 0;
+  integrator_resets_ = 0;
   interpolated_publishes_ = 0;
   start_time_ = context_->get_time();
   if (!std::isfinite(start_time_)) {
@@ -167,10 +168,18 @@ void Simulator::AdvanceTo(double t_final) {
     if (system_.HasDiscreteUpdateAt(t)) {
       discrete_scratch_ = context.get_discrete_state();
       system_.CalcDiscreteUpdate(context, discrete_scratch_);
-      context.get_mutable_discrete_state() = discrete_scratch_;
+      // The right-hand side is a function of (t, x_c, x_d): an update that leaves x_d
+      // as it was (a hold whose input did not move, a branch reference that stays)
+      // changes nothing the integrator's history depends on, so it keeps its history
+      // (for CVODE: no restart, no new ramp-up from order 1 and a tiny step).
+      const bool changed = discrete_scratch_ != context.get_discrete_state();
+      if (changed) context.get_mutable_discrete_state() = discrete_scratch_;
       ++discrete_updates_;
       CheckFinite("after a discrete update");
-      integrator_->Reset();
+      if (changed) {
+        integrator_->Reset();
+        ++integrator_resets_;
+      }
     }
     // 2. One integration step toward the next stop, landing on it exactly.
     const bool interpolate = system_.num_continuous_states() > 0 && publishes_by_interpolation();
@@ -198,6 +207,7 @@ SimulatorStatistics Simulator::get_statistics() const {
   stats.rejected_steps = integ.rejected_steps;
   stats.derivative_evaluations = integ.derivative_evaluations;
   stats.discrete_updates = discrete_updates_;
+  stats.integrator_resets = integrator_resets_;
   stats.interpolated_publishes = interpolated_publishes_;
   stats.simulated_time_s = context_->get_time() - start_time_;
   stats.wall_time_s = wall_time_s_;

@@ -18,6 +18,9 @@ struct SimulatorStatistics {
   long rejected_steps = 0;
   long derivative_evaluations = 0;
   long discrete_updates = 0;
+  /// Discrete updates that changed the discrete state, so that the integrator was
+  /// Reset() (an update that changes nothing keeps the integrator's history).
+  long integrator_resets = 0;
   /// Publish events and periodic observers run on the integrator's dense output
   /// inside a step (Simulator::set_publish_by_interpolation()).
   long interpolated_publishes = 0;
@@ -33,7 +36,8 @@ struct SimulatorStatistics {
 ///
 /// One step, from time t:
 ///   1. discrete updates due at t are applied (all read the state before any writes),
-///      and the integrator is Reset() since the right-hand side may have jumped;
+///      and, if they changed the discrete state, the integrator is Reset() since the
+///      right-hand side may have jumped (an unchanged x_d keeps its history);
 ///   2. the integrator advances x_c toward t_stop, never past it, landing on t_stop
 ///      exactly. t_stop = min(next discrete update, the AdvanceTo target) and, unless
 ///      publishing by interpolation, also the next periodic publish and observer time;
@@ -70,8 +74,7 @@ class Simulator {
   /// `period` seconds (the simulator stops there exactly).
   void AddObserver(Observer observer, double period = 0.0);
 
-  /// Default false for now (docs/integrators.md, "Dense output and publishing by
-  /// interpolation": the suite has not been re-run with it on).
+  /// Default true (docs/integrators.md, "Dense output and publishing by interpolation").
   /// true: periodic publish events and periodic observers do not stop
   /// the integrator when it has dense output (Integrator::supports_dense_output());
   /// they run at their exact times on the interpolated state (step 3b above). false,
@@ -119,12 +122,13 @@ class Simulator {
   Eigen::VectorXd discrete_scratch_;
   Eigen::VectorXd x_step_end_;     // x_c at the step's end, kept during step 3b
   Eigen::VectorXd x_interpolated_;  // the dense output at a publish time
-  bool publish_by_interpolation_ = false;  // see set_publish_by_interpolation()
+  bool publish_by_interpolation_ = true;  // see set_publish_by_interpolation()
   long interpolated_publishes_ = 0;
   bool initialized_ = false;
   double start_time_ = 0.0;
   double wall_time_s_ = 0.0;
   long discrete_updates_ = 0;
+  long integrator_resets_ = 0;
 };
 
 }  // namespace rled

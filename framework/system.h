@@ -93,6 +93,10 @@ class System {
   /// Whether Publish(context at `time`, per_step) would run any handler, so that the
   /// simulator skips the work of publishing when nothing listens.
   bool HasPublishAt(double time, bool per_step) const { return DoHasPublishAt(time, per_step); }
+  /// Whether a publish handler due then reads inputs (declared with dependencies other
+  /// than PortDependencies::StateOnly()), so that a diagram evaluates its blocks' outputs
+  /// first; a per-step check of the state alone then costs no diagram evaluation.
+  bool PublishReadsInputsAt(double time, bool per_step) const { return DoPublishReadsInputsAt(time, per_step); }
 
   /// Human-readable name of continuous state `index`, with the system path, e.g.
   /// "state 'theta' (index 0 of 'demo/plant')".
@@ -127,6 +131,7 @@ class System {
   virtual void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const = 0;
   virtual void DoPublish(const Context& context, bool per_step) const = 0;
   virtual bool DoHasPublishAt(double time, bool per_step) const = 0;
+  virtual bool DoPublishReadsInputsAt(double time, bool per_step) const = 0;
 
   // For subclasses that create contexts.
   static std::unique_ptr<Context> NewContext(const System* system, int num_input_ports);

@@ -81,6 +81,51 @@ TEST(DiagramTest, NestedDiagramIsASystem) {
   EXPECT_THAT(outer->DescribeContinuousState(3), HasSubstr("outer/inner/second"));
 }
 
+// y = 1, counting how often it is computed.
+class CountingSource final : public LeafSystem {
+ public:
+  explicit CountingSource(int* calls) : LeafSystem("source"), calls_(calls) {
+    DeclareOutputPort("y", 1, [this](const Context&, Eigen::Ref<Eigen::VectorXd> y) {
+      ++*calls_;
+      y.setOnes();
+    });
+  }
+
+ private:
+  int* calls_;
+};
+
+// Observes after every step, declaring whether it reads its input.
+class StepWatcher final : public LeafSystem {
+ public:
+  StepWatcher(bool reads_input, double* seen) : LeafSystem("watcher") {
+    DeclareInputPort("u", 1);
+    if (reads_input) {
+      DeclarePerStepPublish([this, seen](const Context& c) { *seen = get_input_port(0).Eval(c)[0]; });
+    } else {
+      DeclarePerStepPublish([seen](const Context&) { *seen = -1.0; }, PortDependencies::StateOnly());
+    }
+  }
+};
+
+TEST(DiagramTest, PublishEvaluatesOutputsOnlyForHandlersThatReadInputs) {
+  for (const bool reads_input : {false, true}) {
+    int calls = 0;
+    double seen = 0.0;
+    DiagramBuilder builder("watch");
+    auto* source = builder.AddSystem<CountingSource>(&calls);
+    auto* watcher = builder.AddSystem<StepWatcher>(reads_input, &seen);
+    builder.Connect(*source, *watcher);
+    auto diagram = builder.Build();
+    auto context = diagram->CreateDefaultContext();
+    EXPECT_EQ(diagram->PublishReadsInputsAt(0.0, /*per_step=*/true), reads_input);
+    EXPECT_FALSE(diagram->PublishReadsInputsAt(0.0, /*per_step=*/false));
+    diagram->Publish(*context, /*per_step=*/true);
+    EXPECT_EQ(calls, reads_input ? 1 : 0);
+    EXPECT_EQ(seen, reads_input ? 1.0 : -1.0);
+  }
+}
+
 TEST(DiagramTest, ForeignContextIsRejectedNamingBothSystems) {
   auto a = MakeChain("a");
   auto b = MakeChain("b");

@@ -10,6 +10,7 @@
 #include "rled/framework/error.h"
 #include "rled/framework/integrators/explicit_euler_integrator.h"
 #include "rled/framework/integrators/runge_kutta4_integrator.h"
+#include "rled/framework/primitives/constant_source.h"
 #include "rled/tests/framework/test_systems.h"
 
 namespace rled {
@@ -84,6 +85,28 @@ TEST(SimulatorTest, UpdateAtTheInitialTimeHappensInTheFirstStep) {
   EXPECT_EQ(simulator.get_context().get_discrete_state()[0], 1.5);
   simulator.AdvanceTo(1.25);
   EXPECT_EQ(simulator.get_context().get_discrete_state()[0], 2.5);
+}
+
+// An update that leaves x_d as it was does not reset the integrator (the right-hand
+// side did not change); one that changes x_d does.
+TEST(SimulatorTest, OnlyUpdatesThatChangeTheDiscreteStateResetTheIntegrator) {
+  DiagramBuilder builder("holds");
+  auto* zero = builder.AddSystem<ConstantSource>("zero", 0.0);
+  auto* still = builder.AddSystem<testing::TestAccumulator>("still", 0.1);
+  auto* clock = builder.AddSystem<testing::Clock>("clock");
+  auto* moving = builder.AddSystem<testing::TestAccumulator>("moving", 0.25, 0.05);
+  builder.AddSystem<testing::Decay>("decay", 1.0, 1.0);
+  builder.Connect(*zero, *still);
+  builder.Connect(*clock, *moving);
+  auto diagram = builder.Build();
+  Simulator simulator(*diagram);
+  simulator.ResetIntegrator<RungeKutta4Integrator>(0.01);
+  simulator.AdvanceTo(1.0);
+  const SimulatorStatistics stats = simulator.get_statistics();
+  // still: 0, 0.1, ..., 0.9; moving: 0.05, 0.3, 0.55, 0.8 (each adds t > 0).
+  EXPECT_EQ(stats.discrete_updates, 13);  // 10 + 4 update times, 0.3 shared by both
+  EXPECT_EQ(stats.integrator_resets, 4);
+  EXPECT_NEAR(simulator.get_context().get_continuous_state()[0], std::exp(-1.0), 1e-9);
 }
 
 TEST(SimulatorTest, PeriodicObserversSeeExactTimes) {
