@@ -2,64 +2,66 @@
 /// The composite rigid body algorithm (Walker & Orin 1982; Featherstone, RBDA §6.2) for
 /// the joint-space inertia matrix M(q) = M_links(q) + diag(MM) of MODEL.md §2.
 
+#include "rled/systems/manipulator/forward_kinematics.h"
 #include "rled/systems/manipulator/rnea.h"
 
 namespace rled::manipulator {
 namespace internal {
 
-/// [a]×[b]× = b aᵀ − (a·b) I.
+/// Link i's spatial inertia in the base frame about the base origin, from the frames of
+/// ForwardKinematics: COM c = o_i + R_i c_i, first moment h = m c, and the rotational
+/// inertia A = R_i I_c R_iᵀ − m [c]×² = R_i I_c R_iᵀ + m (|c|² 1 − c cᵀ) (symmetric; the
+/// upper triangle is computed and mirrored). The spatial inertia is [A, [h]×; [h]×ᵀ, m 1].
 template <class S>
-Matrix3<S> CrossCross(const Vector3<S>& a, const Vector3<S>& b) {
-  Matrix3<S> out = b * a.transpose();
-  out.diagonal().array() -= a.dot(b);
-  return out;
+[[gnu::always_inline]] inline void LinkInertiaAboutBaseOrigin(const Workspace<S>& ws, size_t k, Vector3<S>& h,
+                                                              Matrix3<S>& A) {
+  const JointConstantsOf<S>& joint = ws.joint[k];
+  const Placement<S>& frame = ws.joint_frames[k];
+  const Vector3<S> com = frame.p + Times(frame.R, joint.com_in_joint);
+  h = joint.mass * com;
+  Matrix3<S> rotated;  // R I_c
+  for (int j = 0; j < 3; ++j) rotated.col(j) = Times(frame.R, Vector3<S>(joint.inertia_about_com_in_joint.col(j)));
+  const S h_dot_c = h.dot(com);
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r <= c; ++r) {
+      A(r, c) = rotated.row(r).dot(frame.R.row(c)) - h[r] * com[c];
+      if (r != c) A(c, r) = A(r, c);
+    }
+    A(c, c) += h_dot_c;
+  }
 }
 
-/// M(ws.q) into ws.mass_matrix; needs RelativePlacements.
+/// M(ws.q) into ws.mass_matrix; runs ForwardKinematicsUnchecked. In the base frame about
+/// the base origin (as Aba, aba.h), the composite inertia of the subtree of link i is a plain
+/// sum, I^c_i = I_i + I^c_{i+1}, and with S_j = [z_j; o_j × z_j]:
+///   F_i = I^c_i S_i = [A z_i + h × s_i; z_i × h + m s_i],   M_ji = M_ij = S_jᵀ F_i  (j ≤ i).
 template <class S>
 void CrbaUnchecked(Workspace<S>& ws) {
   const int n = ws.n;
-  // Each link's inertia about its joint frame's origin: mass, first moment m c, and
-  // rotational inertia I_c − m [c]×² (parallel axes).
+  ForwardKinematicsUnchecked(ws);
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
-    const JointConstantsOf<S>& joint = ws.joint[k];
-    ws.composite_mass[k] = joint.mass;
-    ws.composite_first_moment[k] = joint.mass * joint.com_in_joint;
-    ws.composite_inertia[k] = joint.inertia_about_com_in_joint -
-                              joint.mass * CrossCross<S>(joint.com_in_joint, joint.com_in_joint);
+    ws.composite_mass[k] = ws.joint[k].mass;
+    LinkInertiaAboutBaseOrigin(ws, k, ws.composite_first_moment[k], ws.composite_inertia[k]);
+    ws.motion_subspace_linear[k] = ws.joint_frames[k].p.cross(ws.axis[k]);
   }
-  // Composite inertias, leaves to root: the subtree of i seen from joint frame i − 1,
-  // with x_parent = R x + p:  h' = R h + m p,
-  // I' = R I Rᵀ − m [p]×² − [p]×[R h]× − [R h]×[p]×.
   for (int i = n - 1; i >= 1; --i) {
     const size_t k = static_cast<size_t>(i);
-    const Placement<S>& relative = ws.relative[k];
-    const S& m = ws.composite_mass[k];
-    const Vector3<S> Rh = relative.R * ws.composite_first_moment[k];
-    const Matrix3<S> RI = relative.R * ws.composite_inertia[k];
-    Matrix3<S> rotated;
-    rotated.noalias() = RI * relative.R.transpose();
-    ws.composite_mass[k - 1] += m;
-    ws.composite_first_moment[k - 1] += Rh + m * relative.p;
-    ws.composite_inertia[k - 1] += rotated - m * CrossCross<S>(relative.p, relative.p) -
-                                   CrossCross<S>(relative.p, Rh) - CrossCross<S>(Rh, relative.p);
+    ws.composite_mass[k - 1] += ws.composite_mass[k];
+    ws.composite_first_moment[k - 1] += ws.composite_first_moment[k];
+    ws.composite_inertia[k - 1] += ws.composite_inertia[k];
   }
-  // Column i: the force that a unit rate of joint i needs on the composite body i
-  // (f = a × h, n = I a about the origin), carried to each joint j < i and projected.
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
-    const Vector3<S>& axis = ws.joint[k].axis;
-    Vector3<S> force = axis.cross(ws.composite_first_moment[k]);
-    Vector3<S> moment = ws.composite_inertia[k] * axis;
-    ws.mass_matrix(i, i) = axis.dot(moment) + ws.joint[k].rotor_inertia;
-    for (int j = i - 1; j >= 0; --j) {
-      const Placement<S>& child = ws.relative[static_cast<size_t>(j + 1)];
-      const Vector3<S> force_here = child.R * force;
-      const Vector3<S> moment_here = child.R * moment + child.p.cross(force_here);
-      force = force_here;
-      moment = moment_here;
-      const S value = ws.joint[static_cast<size_t>(j)].axis.dot(moment);
+    const Vector3<S>& z = ws.axis[k];
+    const Vector3<S>& s = ws.motion_subspace_linear[k];
+    const Vector3<S>& h = ws.composite_first_moment[k];
+    const Vector3<S> moment = Times(ws.composite_inertia[k], z) + h.cross(s);
+    const Vector3<S> force = z.cross(h) + ws.composite_mass[k] * s;
+    ws.mass_matrix(i, i) = z.dot(moment) + s.dot(force) + ws.joint[k].rotor_inertia;
+    for (int j = 0; j < i; ++j) {
+      const size_t l = static_cast<size_t>(j);
+      const S value = ws.axis[l].dot(moment) + ws.motion_subspace_linear[l].dot(force);
       ws.mass_matrix(j, i) = value;
       ws.mass_matrix(i, j) = value;
     }
@@ -69,12 +71,11 @@ void CrbaUnchecked(Workspace<S>& ws) {
 }  // namespace internal
 
 /// M(q), symmetric positive definite, rotor inertias on the diagonal. Fills
-/// ws.mass_matrix and returns it.
+/// ws.mass_matrix (and the frames of ForwardKinematics) and returns it.
 template <class S, class Dq>
 const JointMatrix<S>& Crba(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dq>& q) {
   internal::CheckWorkspace(chain, ws, "Crba");
   internal::LoadJointVector(chain, q, ws.q, "q", "Crba");
-  internal::RelativePlacements(ws);
   internal::CrbaUnchecked(ws);
   return ws.mass_matrix;
 }

@@ -1,11 +1,15 @@
 #pragma once
-/// Forward dynamics (MODEL.md §2): q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q) [− D q̇]), with M from
-/// CRBA, the bias from RNEA at q̈ = 0, and a Cholesky solve (M is symmetric positive definite).
+/// Forward dynamics (MODEL.md §2): q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q) [− D q̇]).
+/// ForwardDynamics runs the articulated-body algorithm (aba.h), the faster of the two here
+/// (manipulator_benchmark); CrbaForwardDynamics forms M by CRBA, the bias by RNEA at q̈ = 0,
+/// and solves by Cholesky (M is symmetric positive definite): the reference it is tested
+/// against, and the call when M or its factor is wanted too.
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "rled/systems/manipulator/aba.h"
 #include "rled/systems/manipulator/crba.h"
 #include "rled/systems/manipulator/rnea.h"
 
@@ -25,7 +29,7 @@ void CholeskySolveInPlace(const Chain& chain, const JointMatrix<S>& M, JointMatr
     for (int k = 0; k < j; ++k) pivot -= L(j, k) * L(j, k);
     if (!(ValueOf(pivot) > 0.0)) {
       std::ostringstream message;
-      message << "ForwardDynamics: the mass matrix is not positive definite (pivot " << ValueOf(pivot) << " at "
+      message << "CrbaForwardDynamics: the mass matrix is not positive definite (pivot " << ValueOf(pivot) << " at "
               << chain.JointLabel(j) << ")";
       throw std::runtime_error(message.str());
     }
@@ -51,8 +55,29 @@ void CholeskySolveInPlace(const Chain& chain, const JointMatrix<S>& M, JointMatr
 
 }  // namespace internal
 
-/// q̈ from τ at (q, q̇). Fills ws.mass_matrix, ws.cholesky_factor (lower triangle) and
-/// ws.joint_acceleration, and returns q̈.
+/// q̈ from τ at (q, q̇) by CRBA, RNEA and Cholesky. Fills ws.mass_matrix,
+/// ws.cholesky_factor (lower triangle) and ws.joint_acceleration, and returns q̈.
+template <class S, class Dq, class Dv, class Dt>
+const JointVector<S>& CrbaForwardDynamics(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dq>& q,
+                                          const Eigen::MatrixBase<Dv>& v, const Eigen::MatrixBase<Dt>& tau,
+                                          Friction friction = Friction::kExcluded) {
+  internal::CheckWorkspace(chain, ws, "CrbaForwardDynamics");
+  internal::LoadJointVector(chain, q, ws.q, "q", "CrbaForwardDynamics");
+  internal::LoadJointVector(chain, v, ws.v, "v", "CrbaForwardDynamics");
+  internal::CheckJointVector(chain, tau, "tau", "CrbaForwardDynamics");
+  internal::RelativePlacements(ws);
+  internal::RneaUnchecked(ws, true, false, true, friction);  // C q̇ + g [+ D q̇]
+  internal::CrbaUnchecked(ws);                               // M (runs ForwardKinematics)
+  ws.joint_acceleration = tau - ws.tau;
+  internal::CholeskySolveInPlace(chain, ws.mass_matrix, ws.cholesky_factor, ws.joint_acceleration);
+  return ws.joint_acceleration;
+}
+
+/// q̈ from τ at (q, q̇), by the articulated-body algorithm (= Aba but for the name in the
+/// messages). Fills ws.joint_acceleration, the frames of ForwardKinematics and the ABA
+/// members of the workspace (not ws.mass_matrix: use Crba or CrbaForwardDynamics for M)
+/// and returns q̈. Throws std::invalid_argument on misuse and
+/// std::runtime_error if M is not positive definite.
 template <class S, class Dq, class Dv, class Dt>
 const JointVector<S>& ForwardDynamics(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dq>& q,
                                       const Eigen::MatrixBase<Dv>& v, const Eigen::MatrixBase<Dt>& tau,
@@ -61,11 +86,7 @@ const JointVector<S>& ForwardDynamics(const Chain& chain, Workspace<S>& ws, cons
   internal::LoadJointVector(chain, q, ws.q, "q", "ForwardDynamics");
   internal::LoadJointVector(chain, v, ws.v, "v", "ForwardDynamics");
   internal::CheckJointVector(chain, tau, "tau", "ForwardDynamics");
-  internal::RelativePlacements(ws);
-  internal::RneaUnchecked(ws, true, false, true, friction);  // C q̇ + g [+ D q̇]
-  internal::CrbaUnchecked(ws);
-  ws.joint_acceleration = tau - ws.tau;
-  internal::CholeskySolveInPlace(chain, ws.mass_matrix, ws.cholesky_factor, ws.joint_acceleration);
+  internal::AbaUnchecked(chain, ws, tau, friction, "ForwardDynamics");
   return ws.joint_acceleration;
 }
 

@@ -1,12 +1,25 @@
 #pragma once
 /// R · Rot(axis, q) for a joint rotation, with fast paths for the coordinate axes (the
-/// DH case is always z): a rotation about z only mixes R's first two columns.
+/// DH case is always z): a rotation about z only mixes R's first two columns. And 3 × 3
+/// products written out so that they inline (Crba, Aba).
 
 #include "rled/systems/manipulator/chain.h"
 #include "rled/systems/manipulator/types.h"
 #include "rled/systems/manipulator/workspace.h"
 
 namespace rled::manipulator::internal {
+
+/// Rᵀ x, as three dot products (inlined, unlike Eigen's transposed product here).
+template <class S>
+[[gnu::always_inline]] inline Vector3<S> TransposeTimes(const Matrix3<S>& R, const Vector3<S>& x) {
+  return Vector3<S>(R.col(0).dot(x), R.col(1).dot(x), R.col(2).dot(x));
+}
+
+/// M x, inlined.
+template <class S>
+[[gnu::always_inline]] inline Vector3<S> Times(const Matrix3<S>& M, const Vector3<S>& x) {
+  return M.col(0) * x.x() + M.col(1) * x.y() + M.col(2) * x.z();
+}
 
 template <class S>
 [[gnu::always_inline]] inline void RightMultiplyByJointRotation(const Matrix3<S>& R, AxisKind kind, const Vector3<S>& axis, const S& c,

@@ -1,15 +1,86 @@
 #include "rled/systems/manipulator/operational_space.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 #include <limits>
 #include <sstream>
 
-#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include "rled/systems/manipulator/jacobian_derivatives.h"
 
 namespace rled::manipulator {
+namespace {
+
+/// LU with partial pivoting of a 6 × 6 matrix, P A = L U, in plain loops: for this size
+/// Eigen's PartialPivLU and its inverse() go through its blocked (GEMM) kernels, which cost
+/// more than the arithmetic.
+class Lu6 {
+ public:
+  explicit Lu6(const Matrix6d& A) : lu_(A) {
+    for (int k = 0; k < 6; ++k) {
+      int pivot_row = k;
+      for (int i = k + 1; i < 6; ++i) {
+        if (std::abs(lu_(i, k)) > std::abs(lu_(pivot_row, k))) pivot_row = i;
+      }
+      row_[static_cast<size_t>(k)] = pivot_row;
+      if (!(lu_(pivot_row, k) != 0.0)) {  // a zero column (or NaN): singular
+        singular_ = true;
+        return;
+      }
+      if (pivot_row != k) lu_.row(k).swap(lu_.row(pivot_row));
+      const double inverse_pivot = 1.0 / lu_(k, k);
+      inverse_diagonal_[k] = inverse_pivot;
+      for (int i = k + 1; i < 6; ++i) {
+        const double l = lu_(i, k) * inverse_pivot;
+        lu_(i, k) = l;
+        for (int j = k + 1; j < 6; ++j) lu_(i, j) -= l * lu_(k, j);
+      }
+    }
+  }
+  bool singular() const { return singular_; }
+  /// A⁻¹ b (not singular()).
+  Vector6d Solve(const Vector6d& b) const {
+    Vector6d x = b;
+    for (int k = 0; k < 6; ++k) std::swap(x[k], x[row_[static_cast<size_t>(k)]]);
+    for (int i = 1; i < 6; ++i) {
+      for (int j = 0; j < i; ++j) x[i] -= lu_(i, j) * x[j];
+    }
+    for (int i = 5; i >= 0; --i) {
+      for (int j = i + 1; j < 6; ++j) x[i] -= lu_(i, j) * x[j];
+      x[i] *= inverse_diagonal_[i];
+    }
+    return x;
+  }
+  /// ‖A⁻¹‖₁, the largest column sum of |A⁻¹| (not singular()): A⁻¹ = U⁻¹ L⁻¹ P by row
+  /// operations on P, six columns at a time (a row-major matrix, so each row operation
+  /// is a vector operation).
+  double InverseL1Norm() const {
+    using RowMatrix6d = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
+    RowMatrix6d X = RowMatrix6d::Identity();
+    for (int k = 0; k < 6; ++k) {
+      if (row_[static_cast<size_t>(k)] != k) X.row(k).swap(X.row(row_[static_cast<size_t>(k)]));
+    }
+    for (int i = 1; i < 6; ++i) {
+      for (int j = 0; j < i; ++j) X.row(i) -= lu_(i, j) * X.row(j);
+    }
+    for (int i = 5; i >= 0; --i) {
+      for (int j = i + 1; j < 6; ++j) X.row(i) -= lu_(i, j) * X.row(j);
+      X.row(i) *= inverse_diagonal_[i];
+    }
+    return X.cwiseAbs().colwise().sum().maxCoeff();
+  }
+
+ private:
+  Matrix6d lu_;
+  Vector6d inverse_diagonal_ = Vector6d::Zero();  ///< 1 / U(i, i)
+  std::array<int, 6> row_{};
+  bool singular_ = false;
+};
+
+}  // namespace
 
 double JacobianConditionNumber(const Matrix6d& J) {
   const Vector6d sigma = Eigen::JacobiSVD<Matrix6d>(J).singularValues();
@@ -36,12 +107,19 @@ JointSpaceMotion OperationalToJointSpace(const Chain& chain, Workspace<double>& 
   internal::ForwardKinematicsUnchecked(ws);
   internal::JacobianUnchecked(ws);
   const Matrix6d J = ws.jacobian;
-  const Eigen::PartialPivLU<Matrix6d> lu(J);
-  // The LU's reciprocal condition estimate (1-norm) screens cheaply; near the threshold
-  // the exact 2-norm condition number decides and goes into the error.
-  const double rcond = lu.rcond();
-  if (!(rcond > 0.0) || 1.0 / rcond > options.max_condition_number / 100.0) {
-    const double condition = JacobianConditionNumber(J);
+  const Lu6 lu(J);
+  // The screen: the exact 1-norm condition number κ₁ = ‖J‖₁ ‖J⁻¹‖₁ from the LU (J⁻¹ by
+  // row operations: cheaper than Eigen's rcond estimate, which iterates, and was 40 % of
+  // this function), and κ₂ ≤ n κ₁ (as
+  // ‖A‖₂ ≤ √n ‖A‖₁ for n × n A). So 6 κ₁ ≤ max proves κ₂ ≤ max; otherwise (near a
+  // singularity only) the exact 2-norm condition number decides and goes into the error.
+  if (lu.singular() ||
+      !(6.0 * J.cwiseAbs().colwise().sum().maxCoeff() * lu.InverseL1Norm() <= options.max_condition_number)) {
+    double condition = JacobianConditionNumber(J);
+    // An exactly zero pivot cannot be solved with, whatever the SVD rounds σ_min to.
+    if (lu.singular() && condition <= options.max_condition_number) {
+      condition = std::numeric_limits<double>::infinity();
+    }
     if (!(condition <= options.max_condition_number)) {
       std::ostringstream message;
       message << kName << ": the Jacobian of chain '" << chain.name() << "' is "
@@ -51,18 +129,18 @@ JointSpaceMotion OperationalToJointSpace(const Chain& chain, Workspace<double>& 
     }
   }
   JointSpaceMotion out;
-  out.velocity = lu.solve(twist);
+  out.velocity = lu.Solve(twist);
   ws.v = out.velocity;
   internal::VelocityRecursion(ws);
   internal::JacobianDotUnchecked(ws);
   const Matrix6d J_dot = ws.jacobian_dot;
-  out.acceleration = lu.solve(acceleration - J_dot * out.velocity);
+  out.acceleration = lu.Solve(acceleration - J_dot * out.velocity);
   if (jerk) {
     ws.a = out.acceleration;
     internal::AccelerationRecursion(ws, true);
     internal::JacobianDdotUnchecked(ws);
     const Matrix6d J_ddot = ws.jacobian_ddot;
-    out.jerk = lu.solve(*jerk - 2.0 * J_dot * out.acceleration - J_ddot * out.velocity);
+    out.jerk = lu.Solve(*jerk - 2.0 * J_dot * out.acceleration - J_ddot * out.velocity);
   }
   return out;
 }

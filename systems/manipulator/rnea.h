@@ -3,6 +3,7 @@
 /// frames): inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + g(q) [+ D q̇] (MODEL.md §2), with
 /// M including the rotor inertias on its diagonal.
 
+#include <array>
 #include <cmath>
 
 #include "rled/systems/manipulator/forward_kinematics.h"
@@ -15,14 +16,16 @@ enum class Friction { kExcluded, kIncluded };
 namespace internal {
 
 /// ws.relative[i]: joint frame i in joint frame i−1 at ws.q (the base frame for i = 0).
+/// The trig first, two angles at a time (SinCosArray), as in ForwardKinematicsUnchecked.
 template <class S>
 void RelativePlacements(Workspace<S>& ws) {
+  std::array<S, kMaxJoints> sines, cosines;
+  SinCosArray(ws.q.data(), ws.n, sines.data(), cosines.data());
   for (int i = 0; i < ws.n; ++i) {
-    const JointConstantsOf<S>& joint = ws.joint[static_cast<size_t>(i)];
-    Placement<S>& relative = ws.relative[static_cast<size_t>(i)];
-    S sine, cosine;
-    SinCos(ws.q[i], sine, cosine);
-    RightMultiplyByJointRotation(joint.from_previous_joint.R, joint.axis_kind, joint.axis, cosine, sine,
+    const size_t k = static_cast<size_t>(i);
+    const JointConstantsOf<S>& joint = ws.joint[k];
+    Placement<S>& relative = ws.relative[k];
+    RightMultiplyByJointRotation(joint.from_previous_joint.R, joint.axis_kind, joint.axis, cosines[k], sines[k],
                                  relative.R);
     relative.p = joint.from_previous_joint.p;
   }

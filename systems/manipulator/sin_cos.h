@@ -5,10 +5,13 @@
 /// the minimax polynomials of __kernel_sin/__kernel_cos), inlined and branch-light: about
 /// 1 ulp, like glibc, but several times faster than two library calls, and the trig is
 /// most of the cost of FK on a 6-joint arm. Angles beyond ±2²⁰ rad fall back to the
-/// library. Other scalar types (AutoDiffScalar) use their own sin and cos.
+/// library. An AutoDiffScalar over double takes the same sin and cos for its value and
+/// its derivatives; other scalar types use their own sin and cos.
 
 #include <cmath>
+#include <concepts>
 #include <type_traits>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -51,10 +54,28 @@ inline void SinCosDouble(double x, double& s, double& c) {
   }
 }
 
+/// An Eigen::AutoDiffScalar over double (detected by its members, so that this header
+/// needs no AutoDiff include).
+template <class S>
+concept AutoDiffOfDouble = requires(const S& x) {
+  { x.value() } -> std::convertible_to<double>;
+  x.derivatives();
+  typename S::DerType;
+} && std::is_same_v<std::remove_cvref_t<decltype(std::declval<const S&>().value())>, double>;
+
 template <class S>
 inline void SinCos(const S& x, S& s, S& c) {
   if constexpr (std::is_same_v<S, double>) {
     SinCosDouble(x, s, c);
+  } else if constexpr (AutoDiffOfDouble<S>) {
+    // One SinCosDouble for both and both derivatives, where AutoDiff's own sin and cos
+    // make four library calls: (sin x)' = cos x · x', (cos x)' = −sin x · x'.
+    double sine, cosine;
+    SinCosDouble(x.value(), sine, cosine);
+    const typename S::DerType ds = x.derivatives() * cosine;
+    const typename S::DerType dc = x.derivatives() * (-sine);
+    s = S(sine, ds);
+    c = S(cosine, dc);
   } else {
     using std::cos;
     using std::sin;

@@ -81,11 +81,18 @@ struct Workspace {
     jacobian = jacobian_dot = jacobian_ddot = Jacobian<S>::Zero(6, n);
     for (auto* array : {&omega, &omega_dot, &origin_velocity, &origin_acceleration, &axis, &axis_dot,
                         &axis_ddot, &local_omega, &local_omega_dot, &local_acceleration, &force, &moment,
-                        &composite_first_moment}) {
+                        &composite_first_moment, &motion_subspace_linear, &bias_moment, &bias_force,
+                        &velocity_product_angular, &velocity_product_linear, &articulated_axis_moment,
+                        &articulated_axis_force}) {
       array->fill(Vector3<S>::Zero());
     }
     composite_mass.fill(S(0));
     composite_inertia.fill(Matrix3<S>::Zero());
+    for (auto* array : {&articulated_angular, &articulated_coupling, &articulated_linear}) {
+      array->fill(Matrix3<S>::Zero());
+    }
+    articulated_pivot_inverse.fill(S(0));
+    articulated_torque.fill(S(0));
   }
 
   /// The chain this workspace was made for; the algorithms check that they get it.
@@ -121,19 +128,31 @@ struct Workspace {
   Vector3<S> tool_velocity = Vector3<S>::Zero();           ///< ṗ_E
   Vector3<S> tool_acceleration = Vector3<S>::Zero();       ///< p̈_E
 
-  // Dynamics, in joint frames (Rnea, Crba, ForwardDynamics):
+  // Rnea (and CrbaForwardDynamics, GravityTorques), in joint frames:
   std::array<Placement<S>, kMaxJoints> relative;  ///< joint frame i in joint frame i−1, at q
   std::array<Vector3<S>, kMaxJoints> local_omega, local_omega_dot, local_acceleration;
   std::array<Vector3<S>, kMaxJoints> force, moment;  ///< f_i, n_i exerted on link i by link i−1
+  // Crba: the composite body of links i..n−1 in the base frame, about the base origin.
   std::array<S, kMaxJoints> composite_mass;
-  std::array<Vector3<S>, kMaxJoints> composite_first_moment;  ///< m c about the joint frame origin
-  std::array<Matrix3<S>, kMaxJoints> composite_inertia;       ///< about the joint frame origin
+  std::array<Vector3<S>, kMaxJoints> composite_first_moment;  ///< Σ m c (c: COM in the base frame)
+  std::array<Matrix3<S>, kMaxJoints> composite_inertia;       ///< rotational inertia about the base origin
   JointVector<S> tau;                 ///< Rnea
   JointVector<S> gravity_torques;     ///< GravityTorques
   JointVector<S> joint_acceleration;  ///< ForwardDynamics
   JointMatrix<S> mass_matrix;         ///< Crba
   JointMatrix<S> coriolis_matrix;     ///< CoriolisMatrix
-  JointMatrix<S> cholesky_factor;     ///< ForwardDynamics: L with M = L Lᵀ
+  JointMatrix<S> cholesky_factor;     ///< CrbaForwardDynamics: L with M = L Lᵀ
+
+  // Aba and ForwardDynamics (articulated-body algorithm, aba.h), after ForwardKinematics;
+  // spatial vectors [angular; linear] in the base frame about the base origin:
+  std::array<Vector3<S>, kMaxJoints> motion_subspace_linear;  ///< o_i × z_i: S_i = [z_i; o_i × z_i] (Crba too)
+  std::array<Vector3<S>, kMaxJoints> velocity_product_angular, velocity_product_linear;  ///< c_i = v_i × S_i q̇_i
+  /// Articulated-body inertia I^A_i = [A B; Bᵀ C] (A, C symmetric).
+  std::array<Matrix3<S>, kMaxJoints> articulated_angular, articulated_coupling, articulated_linear;
+  std::array<Vector3<S>, kMaxJoints> bias_moment, bias_force;  ///< p^A_i
+  std::array<Vector3<S>, kMaxJoints> articulated_axis_moment, articulated_axis_force;  ///< U_i = I^A_i S_i
+  std::array<S, kMaxJoints> articulated_pivot_inverse;  ///< 1 / D_i, D_i = S_iᵀ U_i + rotor inertia
+  std::array<S, kMaxJoints> articulated_torque;         ///< u_i = τ_i [− d_i q̇_i] − S_iᵀ p^A_i
 };
 
 }  // namespace rled::manipulator

@@ -1,6 +1,6 @@
 // rled against Orocos KDL 1.5.1 on the paper's arm, side by side: FK, Jacobian, J̇, M,
-// RNEA, forward dynamics, and the analytic IK (all 8 solutions) against KDL's LMA
-// numeric IK. Targets (issue 3): every rled call at least 3× faster than KDL's, the
+// RNEA, forward dynamics (ABA, and the CRBA + Cholesky reference), and the analytic IK
+// (all 8 solutions) against KDL's LMA numeric IK. Targets (issue 3): every rled call at least 3× faster than KDL's, the
 // analytic IK under 1 µs. A summary of the ratios is printed after the runs.
 //
 //   build/<preset>/tests/benchmarks/manipulator_benchmark [--benchmark_filter=...]
@@ -26,6 +26,7 @@
 #include "rled/systems/manipulator/inverse_kinematics.h"
 #include "rled/systems/manipulator/jacobian_derivatives.h"
 #include "rled/systems/manipulator/numeric_inverse_kinematics.h"
+#include "rled/systems/manipulator/operational_space.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/rnea.h"
 
@@ -166,6 +167,38 @@ void BM_Rled_ForwardDynamics(benchmark::State& state) {
     const size_t i = static_cast<size_t>(k++ & (kStates - 1));
     benchmark::DoNotOptimize(ForwardDynamics(chain, ws, s.q[i], s.v[i], s.a[i]));
   }
+}
+// The reference forward dynamics (CRBA + RNEA + Cholesky), which ForwardDynamics (ABA) replaced.
+void BM_Rled_CrbaForwardDynamics(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    const size_t i = static_cast<size_t>(k++ & (kStates - 1));
+    benchmark::DoNotOptimize(CrbaForwardDynamics(chain, ws, s.q[i], s.v[i], s.a[i]));
+  }
+}
+// q̇, q̈, q⃛ from the tool's twist, acceleration and jerk (J, J̇, J̈, one LU and its condition
+// check), as JointSpaceReference calls it; without the jerk, as the jerk-free controllers.
+// No KDL peer (KDL has no such call).
+void BM_Rled_OperationalToJointSpace(benchmark::State& state) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  const States& s = TheStates();
+  const bool with_jerk = state.range(0) != 0;
+  Vector6d twist, acceleration, jerk;
+  twist << 0.1, -0.2, 0.05, 0.3, -0.1, 0.2;
+  acceleration << 0.5, 0.2, -0.3, -0.4, 0.6, 0.1;
+  jerk << 1.0, -2.0, 0.5, 0.3, 0.2, -0.1;
+  int k = 0;
+  for (auto _ : state) {
+    const Vector6d q = s.q[static_cast<size_t>(k++ & (kStates - 1))];
+    JointSpaceMotion motion = with_jerk ? OperationalToJointSpace(chain, ws, q, twist, acceleration, jerk)
+                                        : OperationalToJointSpace(chain, ws, q, twist, acceleration);
+    benchmark::DoNotOptimize(motion);
+  }
+  state.SetLabel(with_jerk ? "with jerk" : "without jerk");
 }
 void BM_Rled_InverseKinematics(benchmark::State& state) {
   const GeometricInverseKinematics ik = paper_arm::MakeInverseKinematics();
@@ -324,6 +357,8 @@ BENCHMARK(BM_Rled_Rnea)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_Rnea)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_ForwardDynamics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_ForwardDynamics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_CrbaForwardDynamics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_OperationalToJointSpace)->Arg(0)->Arg(1)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_InverseKinematics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_InverseKinematics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_NumericInverseKinematics)->Unit(benchmark::kNanosecond);
@@ -366,7 +401,8 @@ int main(int argc, char** argv) {
       {"J-dot", "JacobianDot", "JacobianDot"},
       {"M (CRBA vs JntToMass)", "MassMatrix", "MassMatrix"},
       {"RNEA", "Rnea", "Rnea"},
-      {"forward dynamics", "ForwardDynamics", "ForwardDynamics"},
+      {"forward dynamics (ABA)", "ForwardDynamics", "ForwardDynamics"},
+      {"forward dynamics (CRBA+LLT)", "CrbaForwardDynamics", "ForwardDynamics"},
       {"IK: analytic 8 vs LMA 1", "InverseKinematics", "InverseKinematics"},
       {"IK: numeric vs LMA, 1e-9", "NumericInverseKinematics", "NumericInverseKinematics"},
   };

@@ -14,13 +14,16 @@ rled_add_manipulator_test(jacobian_derivatives_test)
 rled_add_manipulator_test(operational_space_test)
 rled_add_manipulator_test(rnea_test)
 rled_add_manipulator_test(crba_test)
+rled_add_manipulator_test(mass_matrix_product_test)
 rled_add_manipulator_test(coriolis_test)
 rled_add_manipulator_test(forward_dynamics_test)
 rled_add_manipulator_test(autodiff_test)
 rled_add_manipulator_test(inverse_kinematics_test)
 rled_add_manipulator_test(ik_path_tracker_test)
 rled_add_manipulator_test(numeric_inverse_kinematics_test)
-rled_add_manipulator_test(manipulator_allocation_test)
+rled_add_test(manipulator_allocation_test
+  SOURCES manipulator_allocation_test.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
+  LIBS rled::manipulator)
 
 # Orocos KDL is a test-only dependency (BUILD-NOTES.md): no imported target.
 rled_add_manipulator_test(kdl_comparison_test ${orocos_kdl_LIBRARIES})

@@ -124,8 +124,12 @@ TEST_F(AutoDiffTest, KinematicsCoriolisAndForwardDynamicsRunWithAutoDiff) {
   const JointVector<TimeDerivative> tau = Seed<TimeDerivative>(JointVectord::Constant(6, 3.0), m.v, 1);
   const JointVector<TimeDerivative> qdd = ForwardDynamics(chain_, ad_ws_, q, v, tau);
   const JointVectord qdd_value = ForwardDynamics(chain_, ws_, m.q, m.v, JointVectord::Constant(6, 3.0));
+  // ABA and CRBA + Cholesky give the same value and the same time derivative.
+  const JointVector<TimeDerivative> qdd_crba = CrbaForwardDynamics(chain_, ad_ws_, q, v, tau);
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(qdd[i].value(), qdd_value[i], 1e-12);
+    EXPECT_NEAR(qdd[i].value(), qdd_crba[i].value(), 1e-10);
+    EXPECT_NEAR(qdd[i].derivatives()(0), qdd_crba[i].derivatives()(0), 1e-9);
     for (int r = 0; r < 6; ++r) {
       EXPECT_NEAR(J_ddot(r, i).value(), J_ddot_value(r, i), 1e-12);
       EXPECT_NEAR(C(r, i).value(), C_value(r, i), 1e-12);

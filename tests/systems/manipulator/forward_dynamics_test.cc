@@ -1,6 +1,8 @@
 #include "rled/systems/manipulator/forward_dynamics.h"
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -22,7 +24,7 @@ class ForwardDynamicsTest : public ::testing::TestWithParam<int> {
   Workspace<double> ws_{chain_};
 };
 
-// RNEA(q, q̇, FD(q, q̇, τ)) = τ, with and without friction.
+// RNEA(q, q̇, FD(q, q̇, τ)) = τ, with and without friction, for both algorithms.
 TEST_P(ForwardDynamicsTest, InvertsRnea) {
   std::mt19937 rng(52);
   const int n = chain_.num_joints();
@@ -34,9 +36,34 @@ TEST_P(ForwardDynamicsTest, InvertsRnea) {
       const JointVectord a = ForwardDynamics(chain_, ws_, q, v, tau, friction);
       const JointVectord tau_back = Rnea(chain_, ws_, q, v, a, friction);
       EXPECT_LT((tau_back - tau).cwiseAbs().maxCoeff(), 1e-10) << "trial " << trial;
+      const JointVectord a_crba = CrbaForwardDynamics(chain_, ws_, q, v, tau, friction);
+      const JointVectord tau_back_crba = Rnea(chain_, ws_, q, v, a_crba, friction);
+      EXPECT_LT((tau_back_crba - tau).cwiseAbs().maxCoeff(), 1e-10) << "trial " << trial;
       // The stored factor reproduces M.
+      CrbaForwardDynamics(chain_, ws_, q, v, tau, friction);
       const JointMatrixd L = ws_.cholesky_factor.triangularView<Eigen::Lower>();
       EXPECT_LT((L * L.transpose() - ws_.mass_matrix).cwiseAbs().maxCoeff(), 1e-12);
+    }
+  }
+}
+
+// The articulated-body algorithm equals the CRBA + RNEA + Cholesky reference, also at
+// large speeds and torques and with the friction and rotor terms.
+TEST_P(ForwardDynamicsTest, AbaEqualsCrbaCholesky) {
+  std::mt19937 rng(53);
+  const int n = chain_.num_joints();
+  Workspace<double> reference_ws(chain_);
+  for (const Friction friction : {Friction::kExcluded, Friction::kIncluded}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const double scale = trial < 100 ? 1.0 : 10.0;
+      const JointVectord q = testing::RandomJointVector(rng, n, 3.1 * scale);
+      const JointVectord v = testing::RandomJointVector(rng, n, 2.0 * scale);
+      const JointVectord tau = testing::RandomJointVector(rng, n, 50.0 * scale);
+      const JointVectord expected = CrbaForwardDynamics(chain_, reference_ws, q, v, tau, friction);
+      const JointVectord a = Aba(chain_, ws_, q, v, tau, friction);
+      const double tolerance = 1e-10 * std::max(1.0, expected.cwiseAbs().maxCoeff());
+      EXPECT_LT((a - expected).cwiseAbs().maxCoeff(), tolerance) << "trial " << trial;
+      EXPECT_EQ(ForwardDynamics(chain_, ws_, q, v, tau, friction), a) << "ForwardDynamics runs Aba";
     }
   }
 }
@@ -50,6 +77,29 @@ TEST(ForwardDynamicsErrorsTest, WrongTorqueSizeNamesIt) {
   EXPECT_THAT([&] { ForwardDynamics(chain, ws, zero, zero, JointVectord::Zero(7)); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::HasSubstr("ForwardDynamics: tau has size 7 but chain 'paper arm' has 6 joints")));
+  EXPECT_THAT([&] { Aba(chain, ws, zero, zero, JointVectord::Zero(7)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("Aba: tau has size 7 but chain 'paper arm' has 6 joints")));
+  EXPECT_THAT([&] { CrbaForwardDynamics(chain, ws, zero, zero, JointVectord::Zero(7)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("CrbaForwardDynamics: tau has size 7 but chain 'paper arm' has 6 joints")));
+}
+
+// A massless chain without rotor inertia has M = 0: both algorithms say so and name the joint.
+TEST(ForwardDynamicsErrorsTest, SingularMassMatrixThrowsNamingTheJoint) {
+  std::vector<Segment> segments(2);
+  segments[0].joint.name = "a";
+  segments[1].joint.name = "b";
+  segments[0].joint.axis = segments[1].joint.axis = Eigen::Vector3d::UnitZ();
+  const Chain chain("massless", std::move(segments), Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
+  Workspace<double> ws(chain);
+  const JointVectord zero = JointVectord::Zero(2);
+  EXPECT_THAT([&] { ForwardDynamics(chain, ws, zero, zero, zero); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::MatchesRegex(
+                  "ForwardDynamics: the mass matrix is not positive definite .* at joint 2 'b' .*")));
+  EXPECT_THAT([&] { CrbaForwardDynamics(chain, ws, zero, zero, zero); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr(
+                  "CrbaForwardDynamics: the mass matrix is not positive definite")));
 }
 
 }  // namespace

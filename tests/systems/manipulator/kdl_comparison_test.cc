@@ -1,10 +1,12 @@
 // rled against Orocos KDL 1.5.1 (an independent implementation) on at least 100 random
-// states: FK, J, J̇ q̇, M, C q̇ and g, to 1e-10. On the paper's arm and on a general chain
+// states: FK, J, J̇ q̇, M, C q̇, g, RNEA and forward dynamics (ABA against
+// ChainFdSolver_RNE), to 1e-10. On the paper's arm and on a general chain
 // (placements, oblique axes, link frames offset from their joints, a tool).
 #include <random>
 
 #include <gtest/gtest.h>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacdotsolver.hpp>
@@ -13,6 +15,7 @@
 #include "kdl_chain.h"
 #include "rled/systems/manipulator/coriolis.h"
 #include "rled/systems/manipulator/crba.h"
+#include "rled/systems/manipulator/forward_dynamics.h"
 #include "rled/systems/manipulator/gravity.h"
 #include "rled/systems/manipulator/jacobian_derivatives.h"
 #include "rled/systems/manipulator/paper_arm.h"
@@ -107,6 +110,25 @@ TEST_P(KdlComparisonTest, DynamicsMatchKdl) {
     ASSERT_GE(rne.CartToJnt(testing::ToKdl(q), testing::ToKdl(v), testing::ToKdl(a), no_wrenches, kdl_tau), 0);
     const JointVectord& tau = Rnea(chain_, ws_, q, v, a);
     EXPECT_LT((tau - kdl_tau.data).cwiseAbs().maxCoeff(), kTolerance) << "RNEA, trial " << trial;
+  }
+}
+
+TEST_P(KdlComparisonTest, ForwardDynamicsMatchesKdl) {
+  KDL::ChainFdSolver_RNE fd(kdl_, gravity_);
+  std::mt19937 rng(13);
+  const int n = chain_.num_joints();
+  const unsigned un = static_cast<unsigned>(n);
+  for (int trial = 0; trial < kStates; ++trial) {
+    const JointVectord q = testing::RandomJointVector(rng, n, 3.1);
+    const JointVectord v = testing::RandomJointVector(rng, n, 2.0);
+    const JointVectord tau = testing::RandomJointVector(rng, n, 20.0);
+    KDL::JntArray kdl_qdd(un);
+    KDL::Wrenches no_wrenches(kdl_.getNrOfSegments(), KDL::Wrench::Zero());
+    ASSERT_GE(fd.CartToJnt(testing::ToKdl(q), testing::ToKdl(v), testing::ToKdl(tau), no_wrenches, kdl_qdd), 0);
+    const JointVectord& qdd = ForwardDynamics(chain_, ws_, q, v, tau);
+    EXPECT_LT((qdd - kdl_qdd.data).cwiseAbs().maxCoeff(), kTolerance) << "ABA, trial " << trial;
+    const JointVectord& qdd_crba = CrbaForwardDynamics(chain_, ws_, q, v, tau);
+    EXPECT_LT((qdd_crba - kdl_qdd.data).cwiseAbs().maxCoeff(), kTolerance) << "CRBA, trial " << trial;
   }
 }
 

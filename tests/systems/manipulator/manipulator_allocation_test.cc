@@ -1,7 +1,7 @@
-// No heap allocation inside the algorithms once the workspace exists: global operator
-// new is replaced by one that counts (per thread, so the test runner cannot interfere).
-#include <cstdlib>
-#include <new>
+// No heap allocation inside the algorithms once the workspace exists, counted by
+// tests/support/allocation_counter (operator new and, with glibc, malloc: Eigen allocates
+// with malloc).
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,22 +10,12 @@
 #include "rled/systems/manipulator/forward_dynamics.h"
 #include "rled/systems/manipulator/gravity.h"
 #include "rled/systems/manipulator/inverse_kinematics.h"
+#include "rled/systems/manipulator/mass_matrix_product.h"
 #include "rled/systems/manipulator/jacobian_derivatives.h"
 #include "rled/systems/manipulator/operational_space.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/rnea.h"
-
-namespace {
-thread_local long allocations = 0;
-}
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "rled/tests/support/allocation_counter.h"
 
 namespace rled::manipulator {
 namespace {
@@ -39,7 +29,7 @@ TEST(AllocationTest, AlgorithmsDoNotAllocate) {
   v << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6;
   a << 1, 2, 3, -1, -2, -3;
   const Eigen::Isometry3d pose = ToolPose(chain, ws, q);
-  const long before = allocations;
+  rled::testing::ScopedAllocationCount allocations;
   ForwardKinematics(chain, ws, q);
   ComputeJacobian(chain, ws, q);
   ComputeJacobianTimeDerivative(chain, ws, q, v);
@@ -49,15 +39,19 @@ TEST(AllocationTest, AlgorithmsDoNotAllocate) {
   Crba(chain, ws, q);
   CoriolisMatrix(chain, ws, q, v);
   GravityTorques(chain, ws, q);
+  MassMatrixTimes(chain, ws, q, a);
   ForwardDynamics(chain, ws, q, v, a);
+  ForwardDynamics(chain, ws, q, v, a, Friction::kIncluded);
+  Aba(chain, ws, q, v, a);
+  CrbaForwardDynamics(chain, ws, q, v, a);
   const IkResult result = ik.Solve(pose);
   const Vector6d q6 = q;
   OperationalToJointSpace(chain, ws, q6, Vector6d::Ones(), Vector6d::Ones(), Vector6d::Ones());
-  EXPECT_EQ(allocations - before, 0);
+  EXPECT_EQ(allocations.count(), 0u);
   EXPECT_EQ(result.status, IkStatus::kSolved);
   // The counter counts: a vector allocates.
   std::vector<double> probe(10);
-  EXPECT_GT(allocations - before, 0);
+  EXPECT_GT(allocations.count(), 0u);
 }
 
 }  // namespace

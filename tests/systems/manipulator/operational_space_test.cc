@@ -76,6 +76,34 @@ TEST_F(OperationalSpaceTest, SingularJacobianIsAnErrorWithTheConditionNumber) {
                IllConditionedJacobianError);
 }
 
+// The screen (6 κ₁ ≤ max proves κ₂ ≤ max) never changes the decision: it is the exact
+// 2-norm condition number's, on a sweep towards the wrist singularity and at random states,
+// for thresholds around the condition number.
+TEST_F(OperationalSpaceTest, ThrowsExactlyWhenTheTwoNormConditionNumberExceedsTheThreshold) {
+  std::mt19937 rng(93);
+  int thrown = 0, passed = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector6d q = testing::RandomJointVector(rng, 6, 3.1);
+    if (trial < 100) q[4] = std::pow(10.0, -0.1 * trial);  // q5 from 1 to 1e-10 rad
+    const double condition = JacobianConditionNumber(ComputeJacobian(chain_, truth_ws_, q));
+    for (const double factor : {0.5, 0.99, 1.01, 2.0, 10.0}) {
+      OperationalToJointOptions options;
+      options.max_condition_number = factor * condition;
+      bool threw = false;
+      try {
+        OperationalToJointSpace(chain_, ws_, q, Vector6d::Ones(), Vector6d::Zero(), std::nullopt, options);
+      } catch (const IllConditionedJacobianError& e) {
+        threw = true;
+        EXPECT_EQ(e.condition_number(), condition);
+      }
+      EXPECT_EQ(threw, factor < 1.0) << "trial " << trial << ", condition " << condition << ", factor " << factor;
+      (threw ? thrown : passed) += 1;
+    }
+  }
+  EXPECT_GT(thrown, 100);
+  EXPECT_GT(passed, 100);
+}
+
 TEST_F(OperationalSpaceTest, MisuseIsAnError) {
   Vector6d twist = Vector6d::Zero();
   twist[2] = std::nan("");

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Core>  // before the unsupported module, which assumes it
 #include <gtest/gtest.h>
+#include <unsupported/Eigen/AutoDiff>
 
 namespace rled::manipulator {
 namespace {
@@ -50,6 +52,31 @@ TEST(SinCosTest, ArrayFormIsBitForBitTheScalarForm) {
       }
     }
   }
+}
+
+// An AutoDiffScalar over double takes SinCosDouble for its value (bit for bit the double
+// result) and cos x · x', −sin x · x' for its derivatives; nested AutoDiff keeps Eigen's.
+TEST(SinCosTest, AutoDiffOverDoubleUsesTheSameValuesAndExactDerivatives) {
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 2, 1>>;
+  static_assert(internal::AutoDiffOfDouble<AD>);
+  static_assert(!internal::AutoDiffOfDouble<double>);
+  std::mt19937 rng(103);
+  std::uniform_real_distribution<double> uniform(-10.0, 10.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const double value = uniform(rng);
+    const AD x(value, Eigen::Vector2d(uniform(rng), uniform(rng)));
+    AD s, c;
+    internal::SinCos(x, s, c);
+    double s0, c0;
+    internal::SinCos(value, s0, c0);
+    EXPECT_EQ(s.value(), s0);
+    EXPECT_EQ(c.value(), c0);
+    const AD s_eigen = sin(x), c_eigen = cos(x);
+    EXPECT_LT((s.derivatives() - s_eigen.derivatives()).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LT((c.derivatives() - c_eigen.derivatives()).cwiseAbs().maxCoeff(), 1e-14);
+  }
+  using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<AD, 1, 1>>;
+  static_assert(!internal::AutoDiffOfDouble<Nested>);
 }
 
 }  // namespace

@@ -1,0 +1,149 @@
+#pragma once
+/// The articulated-body algorithm (Featherstone 1983; RBDA §7.3, Table 7.1; Pinocchio's
+/// `aba`): forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q) [− D q̇]) in O(n), without
+/// forming M. Rotor inertias (MM on M's diagonal) enter each joint's pivot D_i, friction
+/// each joint's u_i, exactly as in CrbaForwardDynamics (tested equal to 1e-10).
+///
+/// Spatial vectors in the base frame about the base origin, [angular; linear] (the
+/// convention of Pinocchio 3's `aba`): motion v = [ω; v_0] (v_0 the velocity of the body's
+/// point at the base origin), force f = [n; f]. Then nothing is transformed between links:
+/// joint i has S_i = [z_i; o_i × z_i] (axis z_i through o_i, from ForwardKinematics), and a
+/// link of mass m, COM c (base frame) and inertia I_c about it (R I_c Rᵀ in the base frame)
+/// has I_i = [R I_c Rᵀ − m [c]×², m [c]×; m [c]×ᵀ, m 1].
+///
+/// Passes:
+///   1 (out)  v_i = v_{i−1} + S_i q̇_i,  c_i = v_i × S_i q̇_i,  I^A_i = I_i,  p^A_i = v_i ×* I_i v_i
+///   2 (in)   U = I^A S,  D = Sᵀ U + MM_i,  u = τ_i [− d_i q̇_i] − Sᵀ p^A,
+///            I^A_{i−1} += I^A − U Uᵀ / D,  p^A_{i−1} += p^A + (I^A − U Uᵀ / D) c + U u / D
+///   3 (out)  a' = a_{i−1} + c_i,  q̈_i = (u − Uᵀ a') / D,  a_i = a' + S q̈_i,  a_0 = [0; −g]
+/// In joint frames instead (each link's quantities in its own frame, Featherstone's form)
+/// pass 2 must carry I^a to the parent frame, three 3 × 3 congruences per joint: that
+/// variant, measured, was 15–35 % slower than this one on the paper's arm.
+
+#include <sstream>
+#include <stdexcept>
+
+#include "rled/systems/manipulator/crba.h"
+#include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/rnea.h"
+
+namespace rled::manipulator {
+namespace internal {
+
+/// The three passes above on ws.q, ws.v and τ into ws.joint_acceleration; runs
+/// ForwardKinematicsUnchecked first (so the frames of ForwardKinematics are filled too).
+template <class S, class Dt>
+void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dt>& tau, Friction friction,
+                  const char* algorithm) {
+  const int n = ws.n;
+  ForwardKinematicsUnchecked(ws);
+  // Pass 1, outward.
+  Vector3<S> omega = Vector3<S>::Zero(), velocity = Vector3<S>::Zero();
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    const JointConstantsOf<S>& joint = ws.joint[k];
+    const Placement<S>& frame = ws.joint_frames[k];
+    const Vector3<S>& z = ws.axis[k];
+    const Vector3<S> s = frame.p.cross(z);
+    ws.motion_subspace_linear[k] = s;
+    const Vector3<S> rate_angular = z * ws.v[i], rate_linear = s * ws.v[i];
+    omega += rate_angular;
+    velocity += rate_linear;
+    // c = v × (S q̇) = [ω × w; ω × u + v × w] for S q̇ = [w; u].
+    ws.velocity_product_angular[k] = omega.cross(rate_angular);
+    ws.velocity_product_linear[k] = omega.cross(rate_linear) + velocity.cross(rate_angular);
+    Vector3<S> h;
+    Matrix3<S>& A = ws.articulated_angular[k];
+    LinkInertiaAboutBaseOrigin(ws, k, h, A);
+    ws.articulated_coupling[k] << S(0), -h.z(), h.y(), h.z(), S(0), -h.x(), -h.y(), h.x(), S(0);  // [h]×
+    ws.articulated_linear[k] = joint.mass * Matrix3<S>::Identity();
+    // Momentum I v = [A ω + h × v; m v − h × ω], bias v ×* (I v) = [ω × n + v × f; ω × f].
+    const Vector3<S> angular_momentum = Times(A, omega) + h.cross(velocity);
+    const Vector3<S> linear_momentum = joint.mass * velocity - h.cross(omega);
+    ws.bias_moment[k] = omega.cross(angular_momentum) + velocity.cross(linear_momentum);
+    ws.bias_force[k] = omega.cross(linear_momentum);
+  }
+  // Pass 2, inward.
+  for (int i = n - 1; i >= 0; --i) {
+    const size_t k = static_cast<size_t>(i);
+    const JointConstantsOf<S>& joint = ws.joint[k];
+    const Vector3<S>& z = ws.axis[k];
+    const Vector3<S>& s = ws.motion_subspace_linear[k];
+    const Matrix3<S>& A = ws.articulated_angular[k];
+    const Matrix3<S>& B = ws.articulated_coupling[k];
+    const Matrix3<S>& C = ws.articulated_linear[k];
+    const Vector3<S> U_moment = Times(A, z) + Times(B, s);
+    const Vector3<S> U_force = TransposeTimes(B, z) + Times(C, s);
+    const S pivot = z.dot(U_moment) + s.dot(U_force) + joint.rotor_inertia;
+    if (!(ValueOf(pivot) > 0.0)) {
+      std::ostringstream message;
+      message << algorithm << ": the mass matrix is not positive definite (articulated inertia " << ValueOf(pivot)
+              << " at " << chain.JointLabel(i) << ")";
+      throw std::runtime_error(message.str());
+    }
+    const S pivot_inverse = S(1) / pivot;
+    S u = S(tau[i]) - z.dot(ws.bias_moment[k]) - s.dot(ws.bias_force[k]);
+    if (friction == Friction::kIncluded) u -= joint.viscous_friction * ws.v[i];
+    ws.articulated_axis_moment[k] = U_moment;
+    ws.articulated_axis_force[k] = U_force;
+    ws.articulated_pivot_inverse[k] = pivot_inverse;
+    ws.articulated_torque[k] = u;
+    if (i == 0) break;
+    // I^a = I^A − U Uᵀ / D and p^a = p^A + I^a c + U u / D, added to the parent's.
+    const Vector3<S> U_moment_scaled = U_moment * pivot_inverse;
+    const Vector3<S> U_force_scaled = U_force * pivot_inverse;
+    Matrix3<S>& A_parent = ws.articulated_angular[k - 1];
+    Matrix3<S>& B_parent = ws.articulated_coupling[k - 1];
+    Matrix3<S>& C_parent = ws.articulated_linear[k - 1];
+    Matrix3<S> A_a = A, B_a = B, C_a = C;
+    A_a.noalias() -= U_moment_scaled * U_moment.transpose();
+    B_a.noalias() -= U_moment_scaled * U_force.transpose();
+    C_a.noalias() -= U_force_scaled * U_force.transpose();
+    const Vector3<S>& c_angular = ws.velocity_product_angular[k];
+    const Vector3<S>& c_linear = ws.velocity_product_linear[k];
+    Vector3<S>& p_moment = ws.bias_moment[k - 1];
+    Vector3<S>& p_force = ws.bias_force[k - 1];
+    p_moment += ws.bias_moment[k] + U_moment_scaled * u;
+    p_force += ws.bias_force[k] + U_force_scaled * u;
+    p_moment += Times(A_a, c_angular) + Times(B_a, c_linear);
+    p_force += TransposeTimes(B_a, c_angular) + Times(C_a, c_linear);
+    A_parent += A_a;
+    B_parent += B_a;
+    C_parent += C_a;
+  }
+  // Pass 3, outward. A base accelerating upwards at −g stands for gravity.
+  Vector3<S> alpha = Vector3<S>::Zero();
+  Vector3<S> acceleration = -ws.gravity;
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    alpha += ws.velocity_product_angular[k];
+    acceleration += ws.velocity_product_linear[k];
+    const S qdd = (ws.articulated_torque[k] - ws.articulated_axis_moment[k].dot(alpha) -
+                   ws.articulated_axis_force[k].dot(acceleration)) *
+                  ws.articulated_pivot_inverse[k];
+    ws.joint_acceleration[i] = qdd;
+    alpha += ws.axis[k] * qdd;
+    acceleration += ws.motion_subspace_linear[k] * qdd;
+  }
+}
+
+}  // namespace internal
+
+/// Forward dynamics by the articulated-body algorithm: q̈ from τ at (q, q̇), with the
+/// rotor inertias and, with Friction::kIncluded, D q̇. Fills ws.joint_acceleration, the
+/// frames of ForwardKinematics and the ABA members of the workspace, and returns q̈.
+/// Throws std::invalid_argument on misuse and std::runtime_error, naming the joint, if an
+/// articulated inertia D_i is not positive (M not positive definite).
+template <class S, class Dq, class Dv, class Dt>
+const JointVector<S>& Aba(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dq>& q,
+                          const Eigen::MatrixBase<Dv>& v, const Eigen::MatrixBase<Dt>& tau,
+                          Friction friction = Friction::kExcluded) {
+  internal::CheckWorkspace(chain, ws, "Aba");
+  internal::LoadJointVector(chain, q, ws.q, "q", "Aba");
+  internal::LoadJointVector(chain, v, ws.v, "v", "Aba");
+  internal::CheckJointVector(chain, tau, "tau", "Aba");
+  internal::AbaUnchecked(chain, ws, tau, friction, "Aba");
+  return ws.joint_acceleration;
+}
+
+}  // namespace rled::manipulator
