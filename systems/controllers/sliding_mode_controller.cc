@@ -162,8 +162,8 @@ void SlidingModeController::CalcLaw(const Context& context, double beta_hat, Eig
   const double scale =
       1.0 + options_.input_matrix_error_amplitude * std::sin(options_.input_matrix_error_frequency * context.get_time());
   Workspace& ws = context.get_mutable_record<Workspace>(workspace_record_);
-  const JointMatrixd& M = manipulator::Crba(chain_, ws.dynamics, q);
-  JointVectord out = ApplyInverseInputMatrix(motors_, M, nu) / scale;
+  // B̂3⁻¹ needs M only times ν: the RNEA's O(n) product, not CRBA's matrix.
+  JointVectord out = ApplyInverseInputMatrix(chain_, motors_, ws.dynamics, q, nu) / scale;
 
   // + B̂3⁻¹(−f̂3), per model (MODEL.md §4).
   switch (options_.model) {

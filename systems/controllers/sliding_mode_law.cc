@@ -8,6 +8,8 @@
 
 #include <Eigen/LU>
 
+#include "rled/systems/manipulator/inverse_kinematics.h"
+
 namespace rled::controllers {
 namespace {
 
@@ -31,12 +33,9 @@ const char* LawName(SlidingModeLaw law, bool use_reference_jerk) {
   return "unknown law";
 }
 
-double WrapToPi(double angle) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double wrapped = std::remainder(angle, kTwoPi);  // [−π, π]
-  if (wrapped <= -std::numbers::pi) wrapped += kTwoPi;
-  return wrapped;
-}
+// The same function as the IK's (bit for bit), which skips std::remainder for the
+// angles met here (tracking errors within ±2.5π): it was 2 % of a reference run.
+double WrapToPi(double angle) { return manipulator::WrapAngle(angle); }
 
 TrackingError ComputeTrackingError(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const Eigen::Ref<const Eigen::VectorXd>& qdot,

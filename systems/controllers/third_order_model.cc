@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 
 #include "rled/systems/manipulator/crba.h"
+#include "rled/systems/manipulator/mass_matrix_product.h"
 #include "rled/systems/manipulator/rnea.h"
 
 namespace rled::controllers {
@@ -72,6 +73,13 @@ JointVectord ZeroJerkVoltage(const manipulator::Chain& chain, const actuators::D
   // B3⁻¹(−f3) = L K_t⁻¹ M · M⁻¹ [τ̇_D|₀ + L⁻¹R τ_D + K_t L⁻¹ K_v q̇] (MODEL.md §2), all diagonal.
   return (motors.L.cwiseProduct(d.tau_rate) + motors.R.cwiseProduct(d.tau)).cwiseQuotient(motors.K_t) +
          motors.K_v.cwiseProduct(qdot);
+}
+
+JointVectord ApplyInverseInputMatrix(const manipulator::Chain& chain, const actuators::DcMotorParameters& motors,
+                                     manipulator::Workspace<double>& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                     const Eigen::Ref<const Eigen::VectorXd>& x) {
+  // B3⁻¹ = (M⁻¹ K_t L⁻¹)⁻¹ = L K_t⁻¹ M.
+  return motors.L.cwiseQuotient(motors.K_t).cwiseProduct(manipulator::MassMatrixTimes(chain, ws, q, x));
 }
 
 JointVectord ApplyInverseInputMatrix(const actuators::DcMotorParameters& motors, const JointMatrixd& M,

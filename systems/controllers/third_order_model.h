@@ -72,6 +72,11 @@ JointVectord ZeroJerkVoltage(const manipulator::Chain& chain, const actuators::D
                              const Eigen::Ref<const Eigen::VectorXd>& qddot);
 
 /// B3⁻¹ x = L K_t⁻¹ M x, given M (e.g. from manipulator::Crba).
+/// The same without forming M: M x by the RNEA (manipulator::MassMatrixTimes, O(n)), in
+/// `ws` (its mass matrix is left alone).
+JointVectord ApplyInverseInputMatrix(const manipulator::Chain& chain, const actuators::DcMotorParameters& motors,
+                                     manipulator::Workspace<double>& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                     const Eigen::Ref<const Eigen::VectorXd>& x);
 JointVectord ApplyInverseInputMatrix(const actuators::DcMotorParameters& motors, const JointMatrixd& M,
                                      const Eigen::Ref<const Eigen::VectorXd>& x);
 

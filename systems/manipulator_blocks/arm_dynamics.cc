@@ -52,8 +52,8 @@ ArmDynamics::ArmDynamics(std::string name, Chain chain, const Eigen::VectorXd& i
   DeclareContinuousState(x0, StateNames(n));
   // The workspace lives in the context (one per thread); it points at chain_, which
   // lives as long as this block.
-  workspace_record_ = DeclareRecord(Workspace<double>(chain_));
-  if (std::isfinite(options_.max_joint_speed)) DeclarePerStepPublish(&ArmDynamics::CheckSpeed);
+  acceleration_record_ = DeclareRecord(AccelerationCache(chain_));
+  if (std::isfinite(options_.max_joint_speed)) DeclarePerStepPublish(&ArmDynamics::CheckSpeed, PortDependencies::StateOnly());
 }
 
 void ArmDynamics::SetState(Context* context, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -80,13 +80,18 @@ void ArmDynamics::CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> q
 
 const JointVectord& ArmDynamics::EvalAcceleration(const Context& context) const {
   const int n = num_joints();
-  auto& ws = context.get_mutable_record<Workspace<double>>(workspace_record_);
+  auto& cache = context.get_mutable_record<AccelerationCache>(acceleration_record_);
   const auto x = context.get_continuous_state();
   // MODEL.md §2: q̈ = M⁻¹ (τ − C q̇ − g − D q̇ − w_R); ForwardDynamics solves
   // M q̈ = τ' − C q̇ − g − D q̇ for τ' = τ − w_R.
   JointVectord tau_net = get_input_port(0).Eval(context) - get_input_port(1).Eval(context);
+  // One evaluation of the diagram asks twice (the qddot output for the controller, the
+  // derivatives): q̈ is a function of (q, q̇, τ') only, so the second is served from the
+  // record when those are bit-for-bit the same.
+  if (cache.valid && cache.x == x && cache.tau_net == tau_net) return cache.qddot;
+  cache.valid = false;
   try {
-    return ForwardDynamics(chain_, ws, x.head(n), x.tail(n), tau_net, options_.friction);
+    cache.qddot = ForwardDynamics(chain_, cache.ws, x.head(n), x.tail(n), tau_net, options_.friction);
   } catch (const std::exception& e) {
     // A non-finite state or a mass matrix that is not positive definite: an outcome of
     // the run (e.g. divergence), not a bug of the caller.
@@ -94,6 +99,10 @@ const JointVectord& ArmDynamics::EvalAcceleration(const Context& context) const 
                               " s: " + e.what(),
                           context.get_time(), GetPath());
   }
+  cache.x = x;
+  cache.tau_net = tau_net;
+  cache.valid = true;
+  return cache.qddot;
 }
 
 void ArmDynamics::CalcQddot(const Context& context, Eigen::Ref<Eigen::VectorXd> qddot) const {
@@ -123,7 +132,7 @@ void ArmDynamics::CheckSpeed(const Context& context) const {
 double ArmDynamics::CalcKineticEnergy(const Context& context) const {
   ValidateContext(context);
   const int n = num_joints();
-  auto& ws = context.get_mutable_record<Workspace<double>>(workspace_record_);
+  auto& ws = context.get_mutable_record<AccelerationCache>(acceleration_record_).ws;
   const auto x = context.get_continuous_state();
   const JointMatrixd& M = Crba(chain_, ws, x.head(n));
   const JointVectord qdot = x.tail(n);
@@ -133,7 +142,7 @@ double ArmDynamics::CalcKineticEnergy(const Context& context) const {
 double ArmDynamics::CalcPotentialEnergy(const Context& context) const {
   ValidateContext(context);
   const int n = num_joints();
-  auto& ws = context.get_mutable_record<Workspace<double>>(workspace_record_);
+  auto& ws = context.get_mutable_record<AccelerationCache>(acceleration_record_).ws;
   ForwardKinematics(chain_, ws, context.get_continuous_state().head(n));
   double energy = 0.0;
   for (int i = 0; i < n; ++i) {

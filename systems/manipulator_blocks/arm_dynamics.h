@@ -8,6 +8,7 @@
 #include "rled/systems/manipulator/chain.h"
 #include "rled/systems/manipulator/rnea.h"
 #include "rled/systems/manipulator/types.h"
+#include "rled/systems/manipulator/workspace.h"
 
 namespace rled::manipulator {
 
@@ -41,9 +42,11 @@ struct ArmDynamicsOptions {
 ///           2 "qddot" joint accelerations (rad/s²), the same q̈ as the state derivative
 /// State: [q; q̇], named "q_1" … "q_n", "qdot_1" … "qdot_n" (1-based as in MODEL.md).
 ///
-/// q̈ is computed by manipulator::ForwardDynamics (RNEA for the bias, CRBA, Cholesky) in a
+/// q̈ is computed by manipulator::ForwardDynamics (the articulated-body algorithm) in a
 /// Workspace that is a record of the context, so that one block serves many contexts
-/// (threads) at once; an evaluation allocates nothing.
+/// (threads) at once; an evaluation allocates nothing. The record also keeps the last q̈
+/// with the (q, q̇, τ − w_R) it belongs to: the qddot output and the state derivative of
+/// one diagram evaluation cost one forward dynamics.
 class ArmDynamics final : public LeafSystem {
  public:
   /// `chain` is copied. q(0) = `initial_q`, q̇(0) = `initial_qdot` (empty: zeros; else
@@ -79,9 +82,19 @@ class ArmDynamics final : public LeafSystem {
   // q̈ at the context's state and inputs, into the context's workspace.
   const JointVectord& EvalAcceleration(const Context& context) const;
 
+  // The context's workspace, and q̈ for the (x, τ') it was last computed at.
+  struct AccelerationCache {
+    explicit AccelerationCache(const Chain& chain) : ws(chain) {}
+    Workspace<double> ws;
+    bool valid = false;
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxJoints, 1> x;
+    JointVectord tau_net;
+    JointVectord qddot;
+  };
+
   Chain chain_;
   ArmDynamicsOptions options_;
-  int workspace_record_ = -1;
+  int acceleration_record_ = -1;
 };
 
 }  // namespace rled::manipulator

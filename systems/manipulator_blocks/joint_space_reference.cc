@@ -1,5 +1,6 @@
 #include "rled/systems/manipulator_blocks/joint_space_reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -150,16 +151,25 @@ void JointSpaceReference::CalcQdddot(const Context& context, Eigen::Ref<Eigen::V
 
 void JointSpaceReference::UpdateReference(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
   const Cache& cache = Evaluate(context);
+  // The reference stays where it is while every joint of q_d is within π/4 of it, so
+  // that most updates change nothing and the simulator keeps the integrator's history
+  // (Simulator step 1). Moving it never changes q_d: the new reference is q_d itself,
+  // on the same 2π branch. Safe while no joint moves by π/2 within one period: from
+  // less than π/4 it stays below 3π/4 < π, the point where the branch would flip.
   if (next[0] != 0.0) {
+    double farthest = 0.0;
     for (int j = 0; j < 6; ++j) {
-      const double move = std::abs(cache.q[j] - next[1 + j]);
-      if (move >= std::numbers::pi / 2) {
+      const double offset = std::abs(cache.q[j] - next[1 + j]);
+      if (offset >= 3 * std::numbers::pi / 4) {
         std::ostringstream cause;
-        cause << "joint " << (j + 1) << " of q_d moved by " << move << " rad within one unwrap period of "
-              << options_.unwrap_period << " s (at most pi/2 is safe): shorten unwrap_period";
+        cause << "joint " << (j + 1) << " of q_d is " << offset << " rad from its unwrap reference after one unwrap"
+              << " period of " << options_.unwrap_period << " s (it moved by π/2 or more; at most π/2 is safe):"
+              << " shorten unwrap_period";
         Fail(context, cause.str());
       }
+      farthest = std::max(farthest, offset);
     }
+    if (farthest < std::numbers::pi / 4) return;
   }
   next[0] = 1.0;
   next.tail(6) = cache.q;

@@ -21,9 +21,10 @@ struct JointSpaceReferenceOptions {
   /// no "jerk" input, "qdddot_d" is zero and J̈ is never computed (the jerk-free laws
   /// (54)/(55) of MODEL.md §3).
   bool with_jerk = false;
-  /// Period (s) of the discrete update that moves the unwrapping reference to the
-  /// current q_d. Between two updates every joint of q_d must move by less than π
-  /// (checked: an update that sees a move of π/2 or more throws).
+  /// Period (s) of the discrete update that checks the unwrapping reference and moves it
+  /// to the current q_d once a joint is π/4 or more away from it. Between two updates
+  /// every joint of q_d must move by less than π/2 (checked: an update that finds a
+  /// joint 3π/4 or more from the reference throws).
   double unwrap_period = 1e-3;
   /// The unwrapping reference at t = 0, e.g. the arm's q(0). Empty: the first solution
   /// found is used wrapped to (−π, π].
@@ -51,7 +52,9 @@ struct JointSpaceReferenceOptions {
 ///
 /// Branch continuity: IK returns angles in (−π, π]; each joint of q_d is the 2π branch of
 /// the tracked solution nearest the reference q_ref, a discrete state that a periodic
-/// update (every `unwrap_period`) moves to the current q_d. The outputs are thus a
+/// update (every `unwrap_period`) moves to the current q_d when a joint has gone π/4
+/// from it (an update that moves nothing leaves the integrator's history intact, and
+/// moving it leaves q_d unchanged). The outputs are thus a
 /// function of (t, inputs, discrete state) only, not of the order in which an integrator
 /// evaluates trial times. Discrete state: [has_reference (0/1), q_ref (6)].
 ///

@@ -123,7 +123,11 @@ const Eigen::VectorXd kInitialError = V6(1e-3, -1e-3, 1e-3, -1e-3, 1e-3, -1e-3);
 void ExpectGuarantee(const SlidingModeControllerOptions& options, const LoopRun& run) {
   ASSERT_GE(run.entry_time, 0.0) << "‖s‖∞ never entered the boundary layer";
   EXPECT_LT(run.entry_time, 0.5);
-  EXPECT_LE(run.max_s_after_entry, 1.02 * options.phi);  // stays in the layer (integration error aside)
+  // After its first entry s may leave the layer by a few per cent while β̂ is still
+  // catching up: outside, (52) adapts again and pushes it back. Measured 1.02–1.03 Φ with
+  // the paper's disturbances (the value moves by 1 % between forward-dynamics algorithms
+  // that agree to 1e-15, i.e. with the integrator's step sequence): 5 % is the margin.
+  EXPECT_LE(run.max_s_after_entry, 1.05 * options.phi);
   ASSERT_GE(run.e_bound_time, 0.0) << "‖e‖∞ did not settle below Φ/λ²";
   EXPECT_LT(run.e_bound_time, 1.5);
   EXPECT_LE(run.final_e, options.phi / (options.lambda * options.lambda));

@@ -109,6 +109,10 @@ TEST_F(ThirdOrderModelTest, B3IsTheInverseMassMatrixTimesKtOverL) {
   const Eigen::VectorXd x = Random(1.0);
   const JointVectord back = model.B3 * ApplyInverseInputMatrix(motors_, M, x);
   EXPECT_LT((back - x).lpNorm<Eigen::Infinity>(), 1e-12);
+  // The RNEA form (M never formed) is the same product.
+  const JointVectord by_rnea = ApplyInverseInputMatrix(chain_, motors_, ws_.dynamics, q, x);
+  const JointVectord by_matrix = ApplyInverseInputMatrix(motors_, M, x);
+  EXPECT_LT((by_rnea - by_matrix).lpNorm<Eigen::Infinity>(), 1e-12 * (1.0 + by_matrix.lpNorm<Eigen::Infinity>()));
 }
 
 TEST_F(ThirdOrderModelTest, ZeroJerkVoltageIsMinusB3InverseF3AndStopsTheJerk) {
@@ -141,6 +145,7 @@ TEST_F(ThirdOrderModelTest, AllocatesNothing) {
   sink += ComputeInverseDynamicsRate(chain_, ws_, q, qdot, a).tau_rate[0];
   sink += ZeroJerkVoltage(chain_, motors_, ws_, q, qdot, a)[0];
   sink += ApplyInverseInputMatrix(motors_, M, w)[0];
+  sink += ApplyInverseInputMatrix(chain_, motors_, ws_.dynamics, q, w)[0];
   sink += ComputeThirdOrderModel(chain_, motors_, ws_, q, qdot, a).f3[0];
   sink += ThirdOrderDisturbance(chain_, motors_, ws_, q, w, w, w)[0];
   EXPECT_EQ(allocations.count(), 0u);

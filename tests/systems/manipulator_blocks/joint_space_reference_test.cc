@@ -132,6 +132,41 @@ TEST_F(JointSpaceReferenceTest, UnwrapsToTheBranchNearestTheReference) {
   EXPECT_LT((Out("q_d") - (q + VectorXd::Constant(6, 2 * std::numbers::pi))).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// The update moves the reference only when a joint is π/4 away from it, so that the
+// simulator keeps the integrator's history at most update times; moving it must leave
+// q_d exactly where it was.
+TEST_F(JointSpaceReferenceTest, UpdateKeepsANearReferenceAndMovesAFarOneWithoutMovingQd) {
+  FixAt(1.0);
+  Update();
+  const VectorXd first = context_->get_discrete_state();
+  FixAt(1.1);  // joints move by < 0.13 rad in 0.1 s on the paper path
+  Update();
+  EXPECT_EQ(context_->get_discrete_state(), first);
+
+  const VectorXd q = Out("q_d");
+  VectorXd far(7);
+  far << 1.0, q;
+  far[1 + 3] += 0.9;  // joint 4 is 0.9 rad > π/4 from the reference
+  context_->SetDiscreteState(far);
+  EXPECT_LT((Out("q_d") - q).cwiseAbs().maxCoeff(), 1e-12);
+  Update();
+  EXPECT_LT((context_->get_discrete_state().tail(6) - q).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((Out("q_d") - q).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST_F(JointSpaceReferenceTest, AJointNearTheBranchFlipAtAnUpdateIsAnErrorNamingIt) {
+  FixAt(2.0);
+  const VectorXd q = Out("q_d");
+  VectorXd far(7);
+  far << 1.0, q;
+  far[1 + 4] -= 2.5;  // joint 5: 2.5 rad ≥ 3π/4, too close to π to tell the branch
+  context_->SetDiscreteState(far);
+  EXPECT_THAT([&] { Update(); },
+              ::testing::ThrowsMessage<SimulationError>(MatchesRegex(
+                  "JointSpaceReference 'ik' at t = 2 s: joint 5 of q_d is 2.5 rad from its unwrap reference .*"
+                  "shorten unwrap_period")));
+}
+
 TEST_F(JointSpaceReferenceTest, UnreachablePoseIsASimulationErrorWithTimeCauseAndPath) {
   FixPose(0.25, Eigen::Vector3d(2.0, 0.0, 0.3), trajectory_.Rotation(0.0), Vector6d::Zero(), Vector6d::Zero(),
           Vector6d::Zero());
