@@ -26,8 +26,14 @@
 #include "rled/diagrams/reference_diagram.h"
 #include "rled/diagrams/scenario.h"
 #include "rled/diagrams/scenario_run.h"
+#include "rled/framework/diagram_builder.h"
 #include "rled/framework/integrators/integrator_factory.h"
+#include "rled/framework/primitives/constant_source.h"
 #include "rled/framework/simulator.h"
+#include "rled/systems/controllers/sliding_mode_controller.h"
+#include "rled/systems/manipulator/paper_arm.h"
+#include "rled/systems/manipulator_blocks/joint_space_reference.h"
+#include "rled/systems/trajectories/operational_trajectory_source.h"
 
 namespace rled {
 namespace {
@@ -135,22 +141,59 @@ BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_4_dense, "cvode-bdf", 1e-4, 1e-7,
 BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_6_dense, "cvode-bdf", 1e-6, 1e-9, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_8_dense, "cvode-bdf", 1e-8, 1e-11, true)->Unit(benchmark::kMillisecond);
 
-// The controller's voltage output, which pulls the IK block's q_d, q̇_d, q̈_d (and q⃛_d
-// with jerk) and the arm's q̈, at times moving by 1 µs per evaluation so that no
-// per-context record serves a repeated time. Counter "ns_per_eval" (thread CPU).
+// The controller's cost per evaluation with the reference it needs: trajectory
+// source ─▶ IK block ─▶ SlidingModeController, the plant's q, q̇, q̈ held constant, the
+// voltage exported and evaluated through the diagram (which runs every block upstream
+// of it), at times moving by 1 µs per evaluation so that no per-context record serves
+// a repeated time. Law (55) without jerk: pose, twist and acceleration, J and J̇. Law (51)
+// with jerk: also the operational jerk, J̈ and q⃛_d. Counter "ns_per_eval" (thread CPU).
 std::map<bool, double>& ControllerCosts() {
   static std::map<bool, double> costs;  // only this benchmark's thread writes it
   return costs;
+}
+
+std::unique_ptr<Diagram> BuildControllerWithReference(const diagrams::Scenario& scenario) {
+  const bool with_jerk = scenario.controller.use_reference_jerk;
+  const manipulator::Chain chain = diagrams::MakeRobot(scenario);
+  const manipulator::Vector6d q0 = diagrams::InitialJointAngles(scenario);
+  DiagramBuilder builder("controller_with_reference");
+  auto* trajectory = builder.AddSystem<trajectories::OperationalTrajectorySource>(
+      "trajectory", diagrams::MakeTrajectory(scenario));
+  manipulator::JointSpaceReferenceOptions ik_options;
+  ik_options.solution_number = scenario.ik_solution;
+  ik_options.with_jerk = with_jerk;
+  ik_options.initial_reference = q0;
+  auto* ik = builder.AddSystem<manipulator::JointSpaceReference>(
+      "inverse_kinematics", chain, manipulator::paper_arm::MakeInverseKinematics(), ik_options);
+  builder.Connect(trajectory->get_position_output_port(), ik->GetInputPort("position"));
+  builder.Connect(trajectory->get_rotation_output_port(), ik->GetInputPort("rotation"));
+  builder.Connect(trajectory->get_twist_output_port(), ik->GetInputPort("twist"));
+  builder.Connect(trajectory->get_acceleration_output_port(), ik->GetInputPort("acceleration"));
+  if (with_jerk) builder.Connect(trajectory->get_jerk_output_port(), ik->GetInputPort("jerk"));
+  auto* controller =
+      builder.AddSystem<controllers::SlidingModeController>("controller", chain, scenario.motors, scenario.controller);
+  auto* q = builder.AddSystem<ConstantSource>("q", Eigen::VectorXd(q0 + manipulator::Vector6d::Constant(1e-3)));
+  auto* qdot = builder.AddSystem<ConstantSource>("qdot", 0.01, 6);
+  auto* qddot = builder.AddSystem<ConstantSource>("qddot", 0.1, 6);
+  builder.Connect(ik->GetOutputPort("q_d"), controller->get_q_d_input_port());
+  builder.Connect(ik->GetOutputPort("qdot_d"), controller->get_qdot_d_input_port());
+  builder.Connect(ik->GetOutputPort("qddot_d"), controller->get_qddot_d_input_port());
+  builder.Connect(ik->GetOutputPort("qdddot_d"), controller->get_qdddot_d_input_port());
+  builder.Connect(q->get_output_port(), controller->get_q_input_port());
+  builder.Connect(qdot->get_output_port(), controller->get_qdot_input_port());
+  builder.Connect(qddot->get_output_port(), controller->get_qddot_input_port());
+  builder.ExportOutput(controller->get_voltage_output_port(), "v");
+  return builder.Build();
 }
 
 void BM_ControllerEvaluation(benchmark::State& state) {
   const bool with_jerk = state.range(0) != 0;
   diagrams::Scenario scenario = diagrams::PaperScenario();
   scenario.controller.use_reference_jerk = with_jerk;
-  diagrams::ReferenceDiagram built = diagrams::BuildReferenceDiagram(scenario);
-  auto context = built.diagram->CreateDefaultContext();
-  const Context& controller_context = built.diagram->GetSubsystemContext(*built.voltage_controller, *context);
-  const OutputPort& v_port = built.voltage_controller->get_output_port(0);
+  if (with_jerk) scenario.controller.law = controllers::SlidingModeLaw::kAsmcBoundaryLayer;
+  const std::unique_ptr<Diagram> diagram = BuildControllerWithReference(scenario);
+  auto context = diagram->CreateDefaultContext();
+  const OutputPort& v_port = diagram->get_output_port(0);
   Eigen::VectorXd v(v_port.size());
   double t = 1.0;
   const double t0 = ThreadCpuSeconds();
@@ -158,7 +201,7 @@ void BM_ControllerEvaluation(benchmark::State& state) {
   for (auto _ : state) {
     t += 1e-6;
     context->SetTime(t);
-    v_port.Calc(controller_context, v);
+    v_port.Calc(*context, v);
     benchmark::DoNotOptimize(v.data());
     ++n;
   }
@@ -166,6 +209,7 @@ void BM_ControllerEvaluation(benchmark::State& state) {
   state.counters["ns_per_eval"] = ns;
   ControllerCosts()[with_jerk] = ns;
   if (ControllerCosts().size() == 2) {
+    // The paper's claim: (55) is cheaper than (51); > 1 confirms it.
     state.counters["jerk_over_jerk_free"] = ControllerCosts()[true] / ControllerCosts()[false];
   }
 }
