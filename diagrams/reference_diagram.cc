@@ -102,14 +102,9 @@ manipulator::Vector6d InitialJointAngles(const Scenario& scenario) {
   return ik.solution(scenario.ik_solution);
 }
 
-ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
-  ValidateScenario(scenario);
-  ReferenceDiagram out;
-  const manipulator::Chain chain = MakeRobot(scenario);
-  out.initial_q = InitialJointAngles(scenario);
+DesiredMotionBlocks AddDesiredMotion(DiagramBuilder& builder, const Scenario& scenario,
+                                     const manipulator::Chain& chain, const manipulator::Vector6d& initial_q) {
   const bool with_jerk = scenario.controller.use_reference_jerk;
-
-  DiagramBuilder builder("rled");
   // Desired motion in operational space, then in joint space (MODEL.md §1, §4).
   auto* trajectory = builder.AddSystem<trajectories::OperationalTrajectorySource>("trajectory",
                                                                                    MakeTrajectory(scenario));
@@ -117,7 +112,7 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
   ik_options.solution_number = scenario.ik_solution;
   ik_options.with_jerk = with_jerk;
   ik_options.unwrap_period = scenario.ik_unwrap_period_s;
-  ik_options.initial_reference = out.initial_q;
+  ik_options.initial_reference = initial_q;
   auto* ik = builder.AddSystem<manipulator::JointSpaceReference>(
       "inverse_kinematics", chain, manipulator::paper_arm::MakeInverseKinematics(), ik_options);
   builder.Connect(trajectory->get_position_output_port(), ik->GetInputPort("position"));
@@ -125,6 +120,19 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
   builder.Connect(trajectory->get_twist_output_port(), ik->GetInputPort("twist"));
   builder.Connect(trajectory->get_acceleration_output_port(), ik->GetInputPort("acceleration"));
   if (with_jerk) builder.Connect(trajectory->get_jerk_output_port(), ik->GetInputPort("jerk"));
+  return {trajectory, ik};
+}
+
+ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
+  ValidateScenario(scenario);
+  ReferenceDiagram out;
+  const manipulator::Chain chain = MakeRobot(scenario);
+  out.initial_q = InitialJointAngles(scenario);
+
+  DiagramBuilder builder("rled");
+  const DesiredMotionBlocks desired = AddDesiredMotion(builder, scenario, chain, out.initial_q);
+  auto* const trajectory = desired.trajectory;
+  auto* const ik = desired.inverse_kinematics;
 
   // Plant (MODEL.md §2): motors and arm.
   auto* motors = builder.AddSystem<actuators::DcMotors>("motors", scenario.motors, scenario.initial.current);

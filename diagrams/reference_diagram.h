@@ -25,6 +25,7 @@
 
 #include "rled/diagrams/scenario.h"
 #include "rled/framework/diagram.h"
+#include "rled/framework/diagram_builder.h"
 #include "rled/framework/primitives/vector_logger.h"
 #include "rled/systems/actuators/dc_motors.h"
 #include "rled/systems/controllers/sliding_mode_controller.h"
@@ -63,6 +64,19 @@ manipulator::Chain MakeRobot(const Scenario& scenario);
 /// q(0) of MODEL.md §4: the scenario's, or IK solution `ik_solution` of the trajectory's
 /// initial pose (std::invalid_argument when it does not exist).
 manipulator::Vector6d InitialJointAngles(const Scenario& scenario);
+
+/// The desired-motion blocks of the paper's diagram (MODEL.md §1, §4), as added to a builder.
+struct DesiredMotionBlocks {
+  trajectories::OperationalTrajectorySource* trajectory = nullptr;
+  manipulator::JointSpaceReference* inverse_kinematics = nullptr;
+};
+
+/// Adds the scenario's trajectory source ("trajectory") and the IK block
+/// ("inverse_kinematics": solution `ik_solution`, unwrap period, the reference jerk when
+/// the controller uses it, branch reference `initial_q`) wired to it, to `builder`: the
+/// part of the reference diagram a diagram of one's own around the controller reuses.
+DesiredMotionBlocks AddDesiredMotion(DiagramBuilder& builder, const Scenario& scenario,
+                                     const manipulator::Chain& chain, const manipulator::Vector6d& initial_q);
 
 /// Builds the diagram of `scenario` (validated first; std::invalid_argument on a bad one).
 ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario);

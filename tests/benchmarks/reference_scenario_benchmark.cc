@@ -153,23 +153,10 @@ std::map<bool, double>& ControllerCosts() {
 }
 
 std::unique_ptr<Diagram> BuildControllerWithReference(const diagrams::Scenario& scenario) {
-  const bool with_jerk = scenario.controller.use_reference_jerk;
   const manipulator::Chain chain = diagrams::MakeRobot(scenario);
   const manipulator::Vector6d q0 = diagrams::InitialJointAngles(scenario);
   DiagramBuilder builder("controller_with_reference");
-  auto* trajectory = builder.AddSystem<trajectories::OperationalTrajectorySource>(
-      "trajectory", diagrams::MakeTrajectory(scenario));
-  manipulator::JointSpaceReferenceOptions ik_options;
-  ik_options.solution_number = scenario.ik_solution;
-  ik_options.with_jerk = with_jerk;
-  ik_options.initial_reference = q0;
-  auto* ik = builder.AddSystem<manipulator::JointSpaceReference>(
-      "inverse_kinematics", chain, manipulator::paper_arm::MakeInverseKinematics(), ik_options);
-  builder.Connect(trajectory->get_position_output_port(), ik->GetInputPort("position"));
-  builder.Connect(trajectory->get_rotation_output_port(), ik->GetInputPort("rotation"));
-  builder.Connect(trajectory->get_twist_output_port(), ik->GetInputPort("twist"));
-  builder.Connect(trajectory->get_acceleration_output_port(), ik->GetInputPort("acceleration"));
-  if (with_jerk) builder.Connect(trajectory->get_jerk_output_port(), ik->GetInputPort("jerk"));
+  manipulator::JointSpaceReference* ik = diagrams::AddDesiredMotion(builder, scenario, chain, q0).inverse_kinematics;
   auto* controller =
       builder.AddSystem<controllers::SlidingModeController>("controller", chain, scenario.motors, scenario.controller);
   auto* q = builder.AddSystem<ConstantSource>("q", Eigen::VectorXd(q0 + manipulator::Vector6d::Constant(1e-3)));
