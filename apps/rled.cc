@@ -8,6 +8,7 @@
 #include "rled/apps/demo_command.h"
 #include "rled/apps/diagram_command.h"
 #include "rled/apps/simulate_command.h"
+#include "rled/apps/tune_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"rled: simulation and control of rigid-link electrically-driven arms"};
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   rled::apps::AddDemoCommand(app);
   rled::apps::AddSimulateCommand(app);
   rled::apps::AddDiagramCommand(app);
+  rled::apps::AddTuneCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,3 +18,4 @@ rled_add_library(diagrams
     scenario_run.cc
   PUBLIC_LIBS ${RLED_DIAGRAMS_LIBS}
   PRIVATE_LIBS yaml-cpp)
+add_subdirectory(tuning)

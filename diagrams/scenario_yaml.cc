@@ -227,6 +227,7 @@ class Loader {
     if (!stack_.back().node.IsMap()) Throw(stack_.back().node, "", "a scenario file must be a mapping of keys");
   }
   void FinishRoot() { CheckUnknownKeys(); }
+  void Ignore(const std::string& key) { seen().insert(key); }
 
   void Group(const char* key, const std::function<void()>& f) {
     YAML::Node child = Child(key);
@@ -646,6 +647,7 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_name
   Scenario scenario = base;
   Loader loader(root, file_name, options.require_every_key);
   loader.CheckRoot();
+  for (const std::string& key : options.ignored_keys) loader.Ignore(key);
   VisitScenario(loader, scenario);
   loader.FinishRoot();
   try {

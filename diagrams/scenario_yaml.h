@@ -22,6 +22,9 @@ struct ScenarioYamlOptions {
   /// Every key must be present (no value comes from the base): a check that a file
   /// describes a scenario completely, as diagrams/scenarios/paper.yaml does.
   bool require_every_key = false;
+  /// Top-level keys that belong to another reader and are skipped here (e.g. "tuning",
+  /// the tuning section that diagrams/tuning/tuning_spec.h reads from the same file).
+  std::vector<std::string> ignored_keys = {};
 };
 
 /// Parses YAML `text`; `file_name` is used in messages only.

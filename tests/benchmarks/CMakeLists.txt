@@ -11,3 +11,8 @@ set_tests_properties(reference_scenario_benchmark.smoke PROPERTIES ENVIRONMENT "
 if(TARGET rled::manipulator)
   include(manipulator.cmake OPTIONAL)
 endif()
+rled_add_benchmark(tuning_benchmark
+  SOURCES tuning_benchmark.cc
+  LIBS rled::tuning)
+# The smoke run: 12 evaluations of 0.3 s instead of 1,000 of 8 s.
+set_tests_properties(tuning_benchmark.smoke PROPERTIES ENVIRONMENT "RLED_BENCH_EVALS=12;RLED_BENCH_DURATION=0.3")

@@ -1,0 +1,158 @@
+// The `tuning:` section of scenario files: what it reads, and its errors (file:line: key).
+#include "rled/diagrams/tuning/tuning_spec.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "rled/diagrams/scenario_yaml.h"
+#include "rled/diagrams/tuning/evaluator.h"
+
+namespace rled::tuning {
+namespace {
+
+using ::testing::MatchesRegex;
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    const TuningProblem p = ParseTuningYaml(text, "t.yaml");
+    Evaluator evaluator(p.scenario, p.spec);  // checks the keys against the scenario
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood = R"(name: mine
+duration_s: 1
+steady_from_s: 0.5
+tuning:
+  parameters:
+    controller.lambda: {min: 2, max: 40}
+    controller.phi: {min: 1.0e-3, max: 1, log: true}
+  cost:
+    ise_joint: 1
+    voltage_effort: 0.5
+  constraints:
+    peak_voltage: false
+    reaching_time_max_s: 0.8
+  robust:
+    aggregate: worst
+    plants:
+      - name: weak
+        scale: {motors.R: 1.2}
+        set: {disturbances.w_R.noise.seed: 3}
+  algorithm:
+    global: GN_ISRES
+    local: LN_COBYLA
+    searches: 3
+  budget:
+    max_evaluations: 40
+    max_time_s: 10
+  seed: 7
+)";
+
+TEST(TuningSpecTest, ReadsEverySection) {
+  const TuningProblem p = ParseTuningYaml(kGood, "t.yaml");
+  EXPECT_EQ(p.scenario.name, "mine");
+  EXPECT_EQ(p.scenario.duration_s, 1.0);
+  ASSERT_EQ(p.spec.parameters.size(), 2u);
+  EXPECT_EQ(p.spec.parameters[0].key, "controller.lambda");
+  EXPECT_FALSE(p.spec.parameters[0].log_scale);
+  EXPECT_EQ(p.spec.parameters[1].key, "controller.phi");
+  EXPECT_TRUE(p.spec.parameters[1].log_scale);
+  EXPECT_EQ(p.spec.parameters[1].min, 1e-3);
+  ASSERT_EQ(p.spec.cost.size(), 2u);
+  EXPECT_EQ(p.spec.cost[1].name, "voltage_effort");
+  EXPECT_EQ(p.spec.cost[1].weight, 0.5);
+  EXPECT_FALSE(p.spec.constraints.peak_voltage);
+  EXPECT_EQ(p.spec.constraints.reaching_time_max_s, 0.8);
+  EXPECT_FALSE(p.spec.constraints.steady_e_inf_max_rad.has_value());
+  EXPECT_EQ(p.spec.robust.aggregate, RobustAggregate::kWorst);
+  ASSERT_EQ(p.spec.robust.plants.size(), 1u);
+  EXPECT_EQ(p.spec.robust.plants[0].scale[0].first, "motors.R");
+  EXPECT_EQ(p.spec.robust.plants[0].set[0].second, "3");
+  EXPECT_EQ(p.spec.algorithm.global, "GN_ISRES");
+  EXPECT_EQ(p.spec.algorithm.local, "LN_COBYLA");
+  EXPECT_EQ(p.spec.algorithm.searches, 3);
+  EXPECT_EQ(p.spec.budget.max_evaluations, 40);
+  EXPECT_EQ(p.spec.budget.max_time_s, 10.0);
+  EXPECT_EQ(p.spec.seed, 7u);
+}
+
+TEST(TuningSpecTest, SpecRoundTripsThroughYaml) {
+  const TuningProblem p = ParseTuningYaml(kGood, "t.yaml");
+  const TuningProblem q = ParseTuningYaml("duration_s: 1\nsteady_from_s: 0.5\n" + TuningSpecToYaml(p.spec), "u.yaml");
+  EXPECT_EQ(TuningSpecToYaml(p.spec), TuningSpecToYaml(q.spec));
+}
+
+TEST(TuningSpecTest, WithoutSectionGivesTheDefault) {
+  const TuningProblem p = ParseTuningYaml("duration_s: 4\n", "t.yaml");
+  EXPECT_EQ(TuningSpecToYaml(p.spec), TuningSpecToYaml(DefaultTuningSpec()));
+}
+
+TEST(TuningSpecTest, ShippedExamplesParse) {
+  for (const char* file : {"paper_tune.yaml", "paper_tune_robust.yaml", "paper_tune_1khz.yaml", "paper_tune_10khz.yaml",
+                           "paper_tune_1khz_clipped.yaml", "short_tune.yaml"}) {
+    SCOPED_TRACE(file);
+    const TuningProblem p = LoadTuningFile(std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios/" + file);
+    EXPECT_NO_THROW(Evaluator(p.scenario, p.spec));
+  }
+}
+
+TEST(TuningSpecTest, PlainScenarioFilesStillRejectTheSection) {
+  EXPECT_THROW(diagrams::ParseScenarioYaml("tuning: {}\n", "s.yaml"), std::invalid_argument);
+}
+
+TEST(TuningSpecTest, InvertedBounds) {
+  EXPECT_THAT(ErrorOf("tuning:\n  parameters:\n    controller.phi: {min: 1, max: 0.1}\n"),
+              MatchesRegex(R"(t\.yaml:3: tuning\.parameters\.controller\.phi: min must be below max .*got min 1, max 0\.1)"));
+}
+
+TEST(TuningSpecTest, LogScaleNeedsPositiveBounds) {
+  EXPECT_THAT(ErrorOf("tuning:\n  parameters:\n    controller.gamma: {min: 0, max: 10, log: true}\n"),
+              MatchesRegex(R"(t\.yaml:3: tuning\.parameters\.controller\.gamma: a log-scaled parameter needs min > 0.*)"));
+}
+
+TEST(TuningSpecTest, InfeasibleBoundForTheScenario) {
+  // Φ must be positive in any scenario: a bound of -1 can never be simulated.
+  EXPECT_THAT(ErrorOf("tuning:\n  parameters:\n    controller.phi: {min: -1, max: 1}\n"),
+              MatchesRegex(R"(tuning\.parameters\.controller\.phi: infeasible bound min = -1: controller\.phi: must be positive.*)"));
+}
+
+TEST(TuningSpecTest, UnknownParameterListsTheKnownOnes) {
+  EXPECT_THAT(ErrorOf("tuning:\n  parameters:\n    controller.lamda: {min: 1, max: 2}\n"),
+              MatchesRegex(R"(tuning\.parameters\.controller\.lamda: unknown parameter \(numeric keys: .*motors\.R\[0\.\.5\].*controller\.lambda, .*)"));
+}
+
+TEST(TuningSpecTest, UnknownAlgorithm) {
+  EXPECT_THAT(ErrorOf("tuning:\n  algorithm:\n    global: GN_FOO\n"),
+              MatchesRegex(R"(t\.yaml:3: tuning\.algorithm\.global: must be one of GN_DIRECT_L, GN_ISRES, GN_MLSL, GN_MLSL_LDS, none, got 'GN_FOO')"));
+  EXPECT_THAT(ErrorOf("tuning:\n  algorithm:\n    local: LN_NEWTON\n"),
+              MatchesRegex(R"(t\.yaml:3: tuning\.algorithm\.local: must be one of LN_BOBYQA, .*got 'LN_NEWTON')"));
+}
+
+TEST(TuningSpecTest, UnknownCostTermAndKey) {
+  EXPECT_THAT(ErrorOf("tuning:\n  cost:\n    ise: 1\n"),
+              MatchesRegex(R"(t\.yaml:3: tuning\.cost\.ise: unknown cost term \(known: ise_joint, .*\))"));
+  EXPECT_THAT(ErrorOf("tuning:\n  budgett: {}\n"),
+              MatchesRegex(R"(t\.yaml:2: tuning\.budgett: unknown key \(known here: parameters, .*\))"));
+}
+
+TEST(TuningSpecTest, BadRobustPlantKey) {
+  EXPECT_THAT(ErrorOf("tuning:\n  robust:\n    plants:\n      - name: x\n        scale: {motors.Q: 1.2}\n"),
+              MatchesRegex(R"(tuning\.robust\.plants\[0\] \('x'\): motors\.Q: unknown key.*)"));
+}
+
+TEST(TuningSpecTest, ValidateCatchesSpecsMadeInCode) {
+  TuningSpec spec = DefaultTuningSpec();
+  spec.parameters[0].min = 200;  // above max = 100
+  EXPECT_THROW(ValidateTuningSpec(spec), std::invalid_argument);
+  spec = DefaultTuningSpec();
+  spec.algorithm.global = "GN_MLSL";
+  spec.algorithm.local = "none";
+  EXPECT_THAT([&] { ValidateTuningSpec(spec); },
+              ::testing::ThrowsMessage<std::invalid_argument>(MatchesRegex(".*GN_MLSL needs a local method.*")));
+}
+
+}  // namespace
+}  // namespace rled::tuning
