@@ -11,30 +11,18 @@
 #include <nlohmann/json.hpp>
 
 #include "rled/framework/primitives/vector_log.h"
+#include "rled/tests/apps/command_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const char* base = std::getenv("RLED_TEST_TMPDIR");
-  fs::path dir = fs::path(base ? base : "/tmp") / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using rled::testing::TempDir;
 
 // Runs `arguments` through the shell; returns the exit status and fills `output` with
 // stdout and stderr.
 int RunRled(const std::string& arguments, std::string* output) {
-  const std::string command = std::string(RLED_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string text;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
-  const int status = pclose(pipe);
-  *output = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return rled::testing::RunCommand(std::string(RLED_BINARY) + " " + arguments, output);
 }
 
 void WriteFile(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }

@@ -1,5 +1,4 @@
 // `rled tune` end to end: the built binary on the short tuning scenario.
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +15,7 @@
 #include "rled/diagrams/tuning/cost.h"
 #include "rled/diagrams/tuning/tuning_spec.h"
 #include "rled/framework/primitives/vector_log.h"
+#include "rled/tests/apps/command_runner.h"
 
 namespace {
 
@@ -23,23 +23,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
-fs::path TempDir(const std::string& name) {
-  const char* base = std::getenv("RLED_TEST_TMPDIR");
-  fs::path dir = fs::path(base ? base : "/tmp") / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-int RunCommand(const std::string& command, std::string* output) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string text;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) text += buffer;
-  const int status = pclose(pipe);
-  *output = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using rled::testing::RunCommand;
+using rled::testing::TempDir;
 
 std::string ShortTune() { return std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios/short_tune.yaml"; }
 
