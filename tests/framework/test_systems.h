@@ -38,13 +38,17 @@ class PassThrough final : public LeafSystem {
   void CalcY(const Context& c, Eigen::Ref<Eigen::VectorXd> y) const { y = get_input_port(0).Eval(c); }
 };
 
-/// x' = −k x, y = x: the known solution x0 e^{−k t}.
+/// x' = −k x, y = x: the known solution x0 e^{−k t}. Shared by the framework and
+/// integrator tests.
 class Decay final : public LeafSystem {
  public:
   Decay(std::string name, double k, double x0) : LeafSystem(std::move(name)), k_(k) {
     DeclareOutputPort("y", 1, &Decay::CalcY, PortDependencies::StateOnly());
     DeclareContinuousState(Eigen::VectorXd::Constant(1, x0), {"x"});
   }
+  /// Named "decay".
+  explicit Decay(double k, double x0 = 1.0) : Decay("decay", k, x0) {}
+  double k() const { return k_; }
 
  private:
   void CalcY(const Context& c, Eigen::Ref<Eigen::VectorXd> y) const { y = c.get_continuous_state(); }

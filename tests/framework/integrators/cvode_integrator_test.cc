@@ -220,7 +220,7 @@ TEST(CvodeIntegratorTest, NonFiniteJacobianIsASimulationError) {
 // A failure CVODE detects itself: an absolute tolerance far below what double
 // precision can deliver.
 TEST(CvodeIntegratorTest, CvodeFailureNamesTheFlagAndTime) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   CvodeIntegrator bdf({.relative_tolerance = 0.0, .absolute_tolerance = 1e-300});
   bdf.Initialize(system, context.get());
@@ -279,7 +279,7 @@ TEST(CvodeIntegratorTest, NeverPassesStopTimeAndLandsOnIt) {
 }
 
 TEST(CvodeIntegratorTest, ResetAndOutsideChangesRestart) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   CvodeIntegrator bdf({.relative_tolerance = 1e-8, .absolute_tolerance = 1e-12});
   bdf.Initialize(system, context.get());
@@ -302,7 +302,7 @@ TEST(CvodeIntegratorTest, ResetAndOutsideChangesRestart) {
 // Two stop times one ulp apart (e.g. an event and an observer time computed
 // differently): CVODE cannot start on such an interval; it is bridged exactly.
 TEST(CvodeIntegratorTest, TinyIntervalAfterRestartLandsExactly) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   CvodeIntegrator bdf;
   bdf.Initialize(system, context.get());

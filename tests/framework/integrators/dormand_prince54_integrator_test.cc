@@ -60,7 +60,7 @@ TEST(DormandPrince54IntegratorTest, MeetsToleranceOnKnownSolution) {
 }
 
 TEST(DormandPrince54IntegratorTest, ExponentialDecayRelativeError) {
-  test::ExponentialDecay system(3.0, 1.0);
+  test::Decay system(3.0, 1.0);
   auto context = system.CreateDefaultContext();
   DormandPrince54Integrator dopri({.relative_tolerance = 1e-8, .absolute_tolerance = 1e-14});
   dopri.Initialize(system, context.get());
@@ -103,7 +103,7 @@ TEST(DormandPrince54IntegratorTest, ResetDiscardsTheSavedDerivative) {
 
 // A state changed behind the integrator's back must not reuse the old derivative.
 TEST(DormandPrince54IntegratorTest, StateChangedOutsideIsNoticed) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   DormandPrince54Integrator dopri({.relative_tolerance = 1e-10, .absolute_tolerance = 1e-12});
   dopri.Initialize(system, context.get());
@@ -147,7 +147,7 @@ TEST(DormandPrince54IntegratorTest, ClippedStepsDoNotShrinkLaterSteps) {
 }
 
 TEST(DormandPrince54IntegratorTest, MaxAndInitialStepAreHonoured) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   DormandPrince54Integrator dopri({.initial_step = 1e-3, .max_step = 0.05});
   dopri.Initialize(system, context.get());

@@ -16,7 +16,7 @@ namespace {
 
 // Global error at t = 1 of x' = −x, x(0) = 1 with step h.
 double DecayError(double h) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   ExplicitEulerIntegrator euler(h);
   euler.Initialize(system, context.get());
@@ -33,7 +33,7 @@ TEST(ExplicitEulerIntegratorTest, NameAndKind) {
 }
 
 TEST(ExplicitEulerIntegratorTest, OneStepIsForwardEuler) {
-  test::ExponentialDecay system(2.0, 3.0);
+  test::Decay system(2.0, 3.0);
   auto context = system.CreateDefaultContext();
   ExplicitEulerIntegrator euler(0.1);
   euler.Initialize(system, context.get());
@@ -55,7 +55,7 @@ TEST(ExplicitEulerIntegratorTest, FirstOrderConvergence) {
 }
 
 TEST(ExplicitEulerIntegratorTest, LandsExactlyOnStopTime) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   ExplicitEulerIntegrator euler(0.3);
   euler.Initialize(system, context.get());
@@ -68,7 +68,7 @@ TEST(ExplicitEulerIntegratorTest, LandsExactlyOnStopTime) {
 }
 
 TEST(ExplicitEulerIntegratorTest, StretchesInsteadOfLeavingASliver) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   ExplicitEulerIntegrator euler(0.1);
   euler.Initialize(system, context.get());
@@ -80,7 +80,7 @@ TEST(ExplicitEulerIntegratorTest, StretchesInsteadOfLeavingASliver) {
 }
 
 TEST(ExplicitEulerIntegratorTest, RunsUnderTheSimulator) {
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   Simulator simulator(system);
   simulator.ResetIntegrator<ExplicitEulerIntegrator>(1e-3);
   simulator.AdvanceTo(1.0);

@@ -34,7 +34,7 @@ TEST(RungeKutta4IntegratorTest, NameAndKind) {
 
 TEST(RungeKutta4IntegratorTest, OneStepMatchesTaylorSeries) {
   // For x' = −x one RK4 step multiplies x by 1 − h + h²/2 − h³/6 + h⁴/24.
-  test::ExponentialDecay system(1.0);
+  test::Decay system(1.0);
   auto context = system.CreateDefaultContext();
   RungeKutta4Integrator rk4(0.5);
   rk4.Initialize(system, context.get());

@@ -13,23 +13,12 @@
 
 #include "rled/framework/context.h"
 #include "rled/framework/leaf_system.h"
+#include "rled/tests/framework/test_systems.h"
 
 namespace rled::test {
 
-/// x' = −k x, x(0) = x0: x(t) = x0 exp(−k t).
-class ExponentialDecay final : public LeafSystem {
- public:
-  explicit ExponentialDecay(double k, double x0 = 1.0) : LeafSystem("decay"), k_(k) {
-    DeclareContinuousState(Eigen::VectorXd::Constant(1, x0), {"x"});
-  }
-  double k() const { return k_; }
-
- private:
-  void DoCalcTimeDerivatives(const Context& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
-    xdot[0] = -k_ * c.get_continuous_state()[0];
-  }
-  double k_;
-};
+/// x' = −k x is rled::testing::Decay (tests/framework/test_systems.h).
+using rled::testing::Decay;
 
 /// q'' = −ω² q as (q, v), q(0) = 1, v(0) = 0: q = cos ωt, v = −ω sin ωt.
 class HarmonicOscillator final : public LeafSystem {
