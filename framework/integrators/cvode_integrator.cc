@@ -10,10 +10,12 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
@@ -92,6 +94,131 @@ constexpr int kMaxStalledSteps = 10;
 // CVODE's constant for the smallest finite-difference increment (MIN_INC_MULT in
 // cvode_ls.c).
 constexpr double kMinIncrementMultiple = 1000.0;
+
+// CvodeOptions::LinearSolver::kRled: a SUNDIALS direct linear solver for CVODE's
+// Newton matrix M = I − γJ (a SUNDenseMatrix, column-major with leading dimension n).
+// It runs SUNDIALS' own algorithm (denseGETRF/denseGETRS in sundials_dense.c, 6.4:
+// right-looking LU with partial pivoting on the largest |entry| of the column, the
+// first one on ties; multipliers scaled by 1/pivot) in the same order, so its factors
+// and solutions are those of SUNLinSol_Dense, but in place on the matrix's contiguous
+// columns with contiguous inner loops that the compiler vectorises, instead of
+// through an array of column pointers. The pivots are sized once in
+// MakeRledDenseSolver(): setup and solve allocate nothing.
+struct RledDenseSolver {
+  explicit RledDenseSolver(int n) : n(n), pivots(static_cast<std::size_t>(n)) {}
+  sunindextype n;
+  std::vector<sunindextype> pivots;
+  sunindextype last_flag = SUNLS_SUCCESS;
+};
+
+RledDenseSolver* RledContent(SUNLinearSolver s) { return static_cast<RledDenseSolver*>(s->content); }
+
+// LU of the n×n column-major `a` in place (unit lower L below the diagonal, U on and
+// above it), with row k swapped with row pivots[k] at step k. Returns 0, or k + 1
+// for a zero pivot at step k (a is then partly factorised), as denseGETRF does.
+sunindextype FactorInPlace(double* a, sunindextype n, sunindextype* pivots) {
+  for (sunindextype k = 0; k < n; ++k) {
+    double* col_k = a + k * n;
+    sunindextype l = k;
+    for (sunindextype i = k + 1; i < n; ++i) {
+      if (std::abs(col_k[i]) > std::abs(col_k[l])) l = i;
+    }
+    pivots[k] = l;
+    if (col_k[l] == 0.0) return k + 1;
+    if (l != k) {
+      for (sunindextype j = 0; j < n; ++j) std::swap(a[j * n + l], a[j * n + k]);
+    }
+    const double mult = 1.0 / col_k[k];
+    for (sunindextype i = k + 1; i < n; ++i) col_k[i] *= mult;
+    // Columns k and j > k are disjoint: tell the compiler, for vectorised updates.
+    const double* __restrict multipliers = col_k;
+    for (sunindextype j = k + 1; j < n; ++j) {
+      double* __restrict col_j = a + j * n;
+      const double a_kj = col_j[k];
+      if (a_kj != 0.0) {
+        for (sunindextype i = k + 1; i < n; ++i) col_j[i] -= a_kj * multipliers[i];
+      }
+    }
+  }
+  return 0;
+}
+
+// Solves L·U·x = P·b in place on b (denseGETRS).
+void SolveInPlace(const double* a, sunindextype n, const sunindextype* pivots, double* __restrict b) {
+  for (sunindextype k = 0; k < n; ++k) {
+    if (pivots[k] != k) std::swap(b[k], b[pivots[k]]);
+  }
+  for (sunindextype k = 0; k + 1 < n; ++k) {
+    const double* __restrict col_k = a + k * n;
+    const double bk = b[k];
+    for (sunindextype i = k + 1; i < n; ++i) b[i] -= col_k[i] * bk;
+  }
+  for (sunindextype k = n - 1; k > 0; --k) {
+    const double* __restrict col_k = a + k * n;
+    b[k] /= col_k[k];
+    const double bk = b[k];
+    for (sunindextype i = 0; i < k; ++i) b[i] -= col_k[i] * bk;
+  }
+  b[0] /= a[0];
+}
+
+// The solver's operations (internal linkage, like CvodeCallbacks' functions).
+SUNLinearSolver_Type RledGetType(SUNLinearSolver /*s*/) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID RledGetId(SUNLinearSolver /*s*/) { return SUNLINEARSOLVER_CUSTOM; }
+int RledInitialize(SUNLinearSolver s) {
+  RledContent(s)->last_flag = SUNLS_SUCCESS;
+  return SUNLS_SUCCESS;
+}
+// Factorises A in place, as SUNLinSol_Dense does: CVODE rebuilds A = I − γJ from its
+// saved J before every setup. A zero pivot is a recoverable failure (CVODE retries
+// with a smaller step, i.e. a different A); last_flag is then its 1-based index.
+int RledSetup(SUNLinearSolver s, SUNMatrix a) {
+  RledDenseSolver& solver = *RledContent(s);
+  if (a == nullptr || SUNMatGetID(a) != SUNMATRIX_DENSE) return solver.last_flag = SUNLS_ILL_INPUT;
+  if (SUNDenseMatrix_Rows(a) != solver.n || SUNDenseMatrix_Columns(a) != solver.n) {
+    return solver.last_flag = SUNLS_ILL_INPUT;
+  }
+  solver.last_flag = FactorInPlace(SUNDenseMatrix_Data(a), solver.n, solver.pivots.data());
+  return solver.last_flag == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+}
+int RledSolve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype /*tol*/) {
+  RledDenseSolver& solver = *RledContent(s);
+  const double* b_data = N_VGetArrayPointer(b);
+  double* x_data = N_VGetArrayPointer(x);
+  if (a == nullptr || b_data == nullptr || x_data == nullptr) return solver.last_flag = SUNLS_MEM_NULL;
+  if (x_data != b_data) std::copy_n(b_data, solver.n, x_data);
+  SolveInPlace(SUNDenseMatrix_Data(a), solver.n, solver.pivots.data(), x_data);
+  return solver.last_flag = SUNLS_SUCCESS;
+}
+sunindextype RledLastFlag(SUNLinearSolver s) { return RledContent(s)->last_flag; }
+int RledSpace(SUNLinearSolver s, long* real_words, long* integer_words) {
+  *real_words = 0;  // the factors overwrite A
+  *integer_words = static_cast<long>(RledContent(s)->n);
+  return SUNLS_SUCCESS;
+}
+int RledFree(SUNLinearSolver s) {
+  if (s == nullptr) return SUNLS_SUCCESS;
+  delete RledContent(s);
+  s->content = nullptr;
+  SUNLinSolFreeEmpty(s);
+  return SUNLS_SUCCESS;
+}
+
+// nullptr on failure.
+SUNLinearSolver MakeRledDenseSolver(int n, SUNContext sunctx) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(sunctx);
+  if (s == nullptr) return nullptr;
+  s->ops->gettype = RledGetType;
+  s->ops->getid = RledGetId;
+  s->ops->initialize = RledInitialize;
+  s->ops->setup = RledSetup;
+  s->ops->solve = RledSolve;
+  s->ops->lastflag = RledLastFlag;
+  s->ops->space = RledSpace;
+  s->ops->free = RledFree;
+  s->content = new RledDenseSolver(n);
+  return s;
+}
 
 }  // namespace
 
@@ -304,6 +431,10 @@ CvodeIntegrator::CvodeIntegrator(CvodeOptions options) : options_(std::move(opti
   if (options_.jacobian && options_.finite_difference_jacobian != FdJacobian::kRled) {
     fail("finite_difference_jacobian", "kCvode", "be kRled (the default) when a user jacobian is given");
   }
+  if (options_.linear_solver != CvodeOptions::LinearSolver::kRled &&
+      options_.linear_solver != CvodeOptions::LinearSolver::kSundialsDense) {
+    fail("linear_solver", std::to_string(static_cast<int>(options_.linear_solver)), "be kRled or kSundialsDense");
+  }
   const int highest_order = options_.method == CvodeOptions::Method::kBdf ? 5 : 12;
   if (options_.max_order < 0 || options_.max_order > highest_order) {
     fail("max_order", std::to_string(options_.max_order),
@@ -381,8 +512,13 @@ void CvodeIntegrator::DoInitialize() {
     // states of an arm with motors number a few dozen at most.
     impl.matrix = SUNDenseMatrix(impl.n, impl.n, impl.sunctx);
     check_ptr(impl.matrix, "SUNDenseMatrix");
-    impl.ls = SUNLinSol_Dense(impl.y, impl.matrix, impl.sunctx);
-    check_ptr(impl.ls, "SUNLinSol_Dense");
+    if (options_.linear_solver == CvodeOptions::LinearSolver::kRled) {
+      impl.ls = MakeRledDenseSolver(impl.n, impl.sunctx);
+      check_ptr(impl.ls, "SUNLinSolNewEmpty");
+    } else {
+      impl.ls = SUNLinSol_Dense(impl.y, impl.matrix, impl.sunctx);
+      check_ptr(impl.ls, "SUNLinSol_Dense");
+    }
     check(CVodeSetLinearSolver(impl.mem, impl.ls, impl.matrix), "CVodeSetLinearSolver");
     if (options_.jacobian) {
       check(CVodeSetJacFn(impl.mem, &CvodeCallbacks::Jacobian), "CVodeSetJacFn");

@@ -52,6 +52,17 @@ struct CvodeOptions {
   ///    cross-check rled's, or should a later SUNDIALS improve on it.
   /// Must be kRled when `jacobian` is given.
   enum class FiniteDifferenceJacobian { kRled, kCvode } finite_difference_jacobian = FiniteDifferenceJacobian::kRled;
+  /// Who solves CVODE's Newton systems (I − γJ)·δ = r (kBdf; the matrix is a
+  /// SUNDenseMatrix either way, so the Jacobian options above are unaffected).
+  ///  - kRled (default): rled's SUNLinearSolver, SUNDIALS' dense LU algorithm
+  ///    (denseGETRF/denseGETRS, same pivots, same operations in the same order)
+  ///    in place on the matrix, with vectorisable loops: the same factors and
+  ///    trajectory as kSundialsDense at about a third of the instructions.
+  ///    Nothing is allocated per setup or solve.
+  ///  - kSundialsDense: SUNDIALS' SUNLinSol_Dense. Kept to cross-check kRled.
+  /// With both, a zero pivot is a recoverable failure (SUNLS_LUFACT_FAIL): CVODE
+  /// retries the step shorter.
+  enum class LinearSolver { kRled, kSundialsDense } linear_solver = LinearSolver::kRled;
 };
 
 /// SUNDIALS CVODE (Hindmarsh et al., ACM TOMS 31, 2005): variable-order,

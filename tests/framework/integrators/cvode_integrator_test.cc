@@ -1,10 +1,14 @@
 #include "rled/framework/integrators/cvode_integrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -21,6 +25,7 @@ namespace {
 using ::testing::ContainsRegex;
 using Method = CvodeOptions::Method;
 using FdJacobian = CvodeOptions::FiniteDifferenceJacobian;
+using LinearSolver = CvodeOptions::LinearSolver;
 
 double Extra(const Integrator& integrator, const std::string& name) {
   for (const auto& [key, value] : integrator.get_statistics().extra) {
@@ -378,6 +383,7 @@ TEST(CvodeIntegratorTest, InvalidOptionsNameTheOption) {
                  "CvodeOptions::finite_difference_jacobian = kCvode; it must be kRled \\(the default\\) when a "
                  "user jacobian is given");
   expect_invalid({.finite_difference_jacobian = static_cast<FdJacobian>(7)}, "finite_difference_jacobian = 7");
+  expect_invalid({.linear_solver = static_cast<LinearSolver>(5)}, "linear_solver = 5");
   EXPECT_NO_THROW(CvodeIntegrator({.method = Method::kAdams, .max_order = 12}));
 }
 
@@ -395,8 +401,10 @@ TEST(CvodeIntegratorTest, StepDoesNotAllocate) {
   test::Robertson system;
   enum class Jacobian { kRled, kCvode, kUser };
   for (const Jacobian jacobian : {Jacobian::kRled, Jacobian::kCvode, Jacobian::kUser}) {
-    for (const Method method : {Method::kBdf, Method::kAdams}) {
-      CvodeOptions options{.method = method};
+    for (const auto& [method, linear_solver] : {std::pair{Method::kBdf, LinearSolver::kRled},
+                                                std::pair{Method::kBdf, LinearSolver::kSundialsDense},
+                                                std::pair{Method::kAdams, LinearSolver::kRled}}) {
+      CvodeOptions options{.method = method, .linear_solver = linear_solver};
       if (jacobian == Jacobian::kUser) options.jacobian = &test::Robertson::Jacobian;
       if (jacobian == Jacobian::kCvode) options.finite_difference_jacobian = FdJacobian::kCvode;
       auto context = system.CreateDefaultContext();
@@ -415,7 +423,8 @@ TEST(CvodeIntegratorTest, StepDoesNotAllocate) {
       }
       const double jacobians = Extra(cvode, "jacobian_evaluations") - jacobians_before;
       const char* names[] = {"rled's FD Jacobian", "CVODE's FD Jacobian", "a user Jacobian"};
-      const std::string what = cvode.name() + " with " + names[static_cast<int>(jacobian)];
+      const std::string what = cvode.name() + " with " + names[static_cast<int>(jacobian)] +
+                               (linear_solver == LinearSolver::kRled ? ", rled's LU" : ", SUNLinSol_Dense");
       if (method == Method::kBdf) {
         EXPECT_GT(jacobians, 1) << what;
       }
@@ -499,6 +508,119 @@ TEST(CvodeIntegratorTest, RledFiniteDifferenceJacobianMatchesCvodesOnVanDerPol) 
   EXPECT_NEAR(c.x_rled[0], c.x_cvode[0], 1e-3 * std::abs(c.x_cvode[0]));
   EXPECT_LT(c.x_rled[0], -1.0);
   EXPECT_GT(c.x_rled[0], -2.0);
+}
+
+// rled's LU (LinearSolver::kRled) runs SUNDIALS' denseGETRF/denseGETRS algorithm:
+// the same pivots and operations, so the same Newton corrections up to rounding and
+// the same run as SUNLinSol_Dense: the same steps, rejections, evaluations and
+// setups, and the same state after every step (to 1e-10 relative; on x86-64, where
+// neither contracts to FMA, bit for bit).
+struct Trajectory {
+  IntegratorStatistics statistics;
+  double setups = 0;
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> states;
+};
+
+Trajectory RunWith(const System& system, CvodeOptions options, LinearSolver linear_solver, double t_final) {
+  options.linear_solver = linear_solver;
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator cvode(options);
+  cvode.Initialize(system, context.get());
+  Trajectory result;
+  while (context->get_time() < t_final) {
+    cvode.Step(t_final);
+    result.times.push_back(context->get_time());
+    result.states.push_back(context->get_continuous_state());
+  }
+  result.statistics = cvode.get_statistics();
+  result.setups = Extra(cvode, "linear_solver_setups");
+  return result;
+}
+
+void ExpectSameTrajectories(const System& system, const CvodeOptions& options, double t_final) {
+  const Trajectory rled = RunWith(system, options, LinearSolver::kRled, t_final);
+  const Trajectory sundials = RunWith(system, options, LinearSolver::kSundialsDense, t_final);
+  EXPECT_EQ(rled.statistics.steps, sundials.statistics.steps);
+  EXPECT_EQ(rled.statistics.rejected_steps, sundials.statistics.rejected_steps);
+  EXPECT_EQ(rled.statistics.derivative_evaluations, sundials.statistics.derivative_evaluations);
+  EXPECT_EQ(rled.setups, sundials.setups);
+  EXPECT_GT(rled.setups, 5);
+  ASSERT_EQ(rled.times.size(), sundials.times.size());
+  double worst = 0.0;  // largest relative difference of a state after a step
+  for (std::size_t k = 0; k < rled.times.size(); ++k) {
+    EXPECT_NEAR(rled.times[k], sundials.times[k], 1e-10 * std::abs(sundials.times[k])) << "step " << k;
+    const double scale = std::max(sundials.states[k].cwiseAbs().maxCoeff(), 1e-300);
+    worst = std::max(worst, (rled.states[k] - sundials.states[k]).cwiseAbs().maxCoeff() / scale);
+  }
+  EXPECT_LE(worst, 1e-10);
+  std::ostringstream recorded;
+  recorded << worst;
+  ::testing::Test::RecordProperty("max_relative_difference", recorded.str());
+}
+
+TEST(CvodeIntegratorTest, LinearSolversGiveTheSameTrajectoryOnRobertson) {
+  test::Robertson system;
+  ExpectSameTrajectories(system, {.relative_tolerance = 1e-6, .absolute_tolerance = 1e-10}, 40.0);
+  CvodeOptions with_jacobian{.relative_tolerance = 1e-8, .absolute_tolerance = 1e-12};
+  with_jacobian.jacobian = &test::Robertson::Jacobian;
+  ExpectSameTrajectories(system, with_jacobian, 1e5);
+  ExpectSameTrajectories(system, {.finite_difference_jacobian = FdJacobian::kCvode}, 40.0);
+}
+
+TEST(CvodeIntegratorTest, LinearSolversGiveTheSameTrajectoryOnVanDerPol) {
+  test::VanDerPol system(1000.0);
+  ExpectSameTrajectories(system, {.relative_tolerance = 1e-6, .absolute_tolerance = 1e-6}, 3000.0);
+}
+
+// n = 24 (the size of a 6-axis arm's model): a stiff nonlinear reaction–diffusion
+// chain u_i' = D(u_{i−1} − 2u_i + u_{i+1}) − u_i³ + sin(t), u_0 = u_25 = 0.
+TEST(CvodeIntegratorTest, LinearSolversGiveTheSameTrajectoryOnALargerStiffSystem) {
+  constexpr int n = 24;
+  test::FunctionSystem system(Eigen::VectorXd::LinSpaced(n, 1.0, -1.0),
+                              [](double t, const Eigen::Ref<const Eigen::VectorXd>& u,
+                                 Eigen::Ref<Eigen::VectorXd> du) {
+                                constexpr double d = 1e4;
+                                for (int i = 0; i < n; ++i) {
+                                  const double left = i > 0 ? u[i - 1] : 0.0;
+                                  const double right = i + 1 < n ? u[i + 1] : 0.0;
+                                  du[i] = d * (left - 2.0 * u[i] + right) - u[i] * u[i] * u[i] + std::sin(t);
+                                }
+                              });
+  ExpectSameTrajectories(system, {.relative_tolerance = 1e-7, .absolute_tolerance = 1e-9}, 10.0);
+}
+
+// A singular Newton matrix M = I − γJ (a zero pivot) is a recoverable failure with
+// either linear solver (SUNLS_LUFACT_FAIL): CVODE counts a convergence failure and
+// retries shorter, with a new Jacobian. Made exact here: the first step of a restart
+// is of order 1, so γ = h = initial_step = 2⁻¹⁰, and the first Jacobian the user
+// callback returns is J = 2¹⁰, so M = 1 − 2⁻¹⁰·2¹⁰ = 0.
+TEST(CvodeIntegratorTest, SingularNewtonMatrixIsARecoverableFailure) {
+  test::Decay system(2.0);  // x' = −2x
+  IntegratorStatistics statistics[2];
+  for (const LinearSolver linear_solver : {LinearSolver::kRled, LinearSolver::kSundialsDense}) {
+    SCOPED_TRACE(linear_solver == LinearSolver::kRled ? "rled" : "sundials");
+    int calls = 0;
+    CvodeOptions options{.relative_tolerance = 1e-8,
+                         .absolute_tolerance = 1e-12,
+                         .initial_step = std::ldexp(1.0, -10),
+                         .linear_solver = linear_solver};
+    options.jacobian = [&calls](double, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::MatrixXd> j) {
+      j(0, 0) = ++calls == 1 ? std::ldexp(1.0, 10) : -2.0;
+    };
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator cvode(options);
+    cvode.Initialize(system, context.get());
+    ASSERT_NO_THROW(RunTo(cvode, *context, 1.0));
+    EXPECT_GE(calls, 2);
+    EXPECT_EQ(Extra(cvode, "nonlinear_convergence_failures"), 1);
+    EXPECT_GE(cvode.get_statistics().rejected_steps, 1);
+    EXPECT_NEAR(context->get_continuous_state()[0], std::exp(-2.0), 1e-6);
+    statistics[linear_solver == LinearSolver::kRled ? 0 : 1] = cvode.get_statistics();
+  }
+  EXPECT_EQ(statistics[0].steps, statistics[1].steps);
+  EXPECT_EQ(statistics[0].rejected_steps, statistics[1].rejected_steps);
+  EXPECT_EQ(statistics[0].derivative_evaluations, statistics[1].derivative_evaluations);
 }
 
 // A NaN derivative at a trial point (the predictor of an overly long first step)
