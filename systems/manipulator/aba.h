@@ -127,6 +127,19 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
   }
 }
 
+/// The argument checks, then AbaUnchecked; `who` names the public function in messages.
+template <class S, class Dq, class Dv, class Dt>
+const JointVector<S>& AbaChecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dq>& q,
+                                 const Eigen::MatrixBase<Dv>& v, const Eigen::MatrixBase<Dt>& tau, Friction friction,
+                                 const char* who) {
+  CheckWorkspace(chain, ws, who);
+  LoadJointVector(chain, q, ws.q, "q", who);
+  LoadJointVector(chain, v, ws.v, "v", who);
+  CheckJointVector(chain, tau, "tau", who);
+  AbaUnchecked(chain, ws, tau, friction, who);
+  return ws.joint_acceleration;
+}
+
 }  // namespace internal
 
 /// Forward dynamics by the articulated-body algorithm: q̈ from τ at (q, q̇), with the
@@ -138,12 +151,7 @@ template <class S, class Dq, class Dv, class Dt>
 const JointVector<S>& Aba(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dq>& q,
                           const Eigen::MatrixBase<Dv>& v, const Eigen::MatrixBase<Dt>& tau,
                           Friction friction = Friction::kExcluded) {
-  internal::CheckWorkspace(chain, ws, "Aba");
-  internal::LoadJointVector(chain, q, ws.q, "q", "Aba");
-  internal::LoadJointVector(chain, v, ws.v, "v", "Aba");
-  internal::CheckJointVector(chain, tau, "tau", "Aba");
-  internal::AbaUnchecked(chain, ws, tau, friction, "Aba");
-  return ws.joint_acceleration;
+  return internal::AbaChecked(chain, ws, q, v, tau, friction, "Aba");
 }
 
 }  // namespace rled::manipulator

@@ -82,12 +82,7 @@ template <class S, class Dq, class Dv, class Dt>
 const JointVector<S>& ForwardDynamics(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dq>& q,
                                       const Eigen::MatrixBase<Dv>& v, const Eigen::MatrixBase<Dt>& tau,
                                       Friction friction = Friction::kExcluded) {
-  internal::CheckWorkspace(chain, ws, "ForwardDynamics");
-  internal::LoadJointVector(chain, q, ws.q, "q", "ForwardDynamics");
-  internal::LoadJointVector(chain, v, ws.v, "v", "ForwardDynamics");
-  internal::CheckJointVector(chain, tau, "tau", "ForwardDynamics");
-  internal::AbaUnchecked(chain, ws, tau, friction, "ForwardDynamics");
-  return ws.joint_acceleration;
+  return internal::AbaChecked(chain, ws, q, v, tau, friction, "ForwardDynamics");
 }
 
 }  // namespace rled::manipulator

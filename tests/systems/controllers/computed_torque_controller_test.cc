@@ -25,21 +25,8 @@ using ::testing::ThrowsMessage;
 
 TEST(ComputedTorqueControllerTest, OneJointByHand) {
   // One joint about z (g = 0, C = 0): M = 0.3 + 0.2 = 0.5, D = 0.5; R = 2, K_t = 3, K_v = 1.5.
-  manipulator::RevoluteJoint joint;
-  joint.name = "j1";
-  joint.rotor_inertia = 0.2;
-  joint.viscous_friction = 0.5;
-  manipulator::Link link;
-  link.name = "l1";
-  link.inertia.mass = 2.0;
-  link.inertia.inertia_about_com = Eigen::Vector3d(0.1, 0.1, 0.3).asDiagonal();
-  const manipulator::Chain one("one joint", {manipulator::Segment{joint, link}});
-  actuators::DcMotorParameters p;
-  p.R = actuators::MotorVector::Constant(1, 2.0);
-  p.L = actuators::MotorVector::Constant(1, 0.01);
-  p.K_t = actuators::MotorVector::Constant(1, 3.0);
-  p.K_v = actuators::MotorVector::Constant(1, 1.5);
-  p.V_max = actuators::MotorVector::Constant(1, 24.0);
+  const manipulator::Chain one = testing::OneJointChain();
+  const actuators::DcMotorParameters p = testing::OneJointMotor();
   const ComputedTorqueController c("ctc", one, p, {100.0, 20.0, 10.0});
   ASSERT_EQ(c.num_input_ports(), 6);
   EXPECT_EQ(c.get_input_port(5).get_name(), "current");

@@ -16,6 +16,7 @@
 #include "rled/systems/manipulator/crba.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/tests/support/allocation_counter.h"
+#include "test_plant.h"
 
 namespace rled::controllers {
 namespace {
@@ -286,21 +287,8 @@ TEST_F(SlidingModeControllerTest, SampledModeUpdatesExactlyAtMultiplesOfThePerio
 TEST_F(SlidingModeControllerTest, OneJointByHand) {
   // A single joint about z (parallel to gravity: g = 0, C = 0) with M = I_zz + MM = 0.3 +
   // 0.2 = 0.5 kg·m², D = 0.5; motor R = 2, L = 0.01, K_t = 3, K_v = 1.5.
-  manipulator::RevoluteJoint joint;
-  joint.name = "j1";
-  joint.rotor_inertia = 0.2;
-  joint.viscous_friction = 0.5;
-  manipulator::Link link;
-  link.name = "l1";
-  link.inertia.mass = 2.0;
-  link.inertia.inertia_about_com = Eigen::Vector3d(0.1, 0.1, 0.3).asDiagonal();
-  const manipulator::Chain one("one joint", {manipulator::Segment{joint, link}});
-  actuators::DcMotorParameters p;
-  p.R = actuators::MotorVector::Constant(1, 2.0);
-  p.L = actuators::MotorVector::Constant(1, 0.01);
-  p.K_t = actuators::MotorVector::Constant(1, 3.0);
-  p.K_v = actuators::MotorVector::Constant(1, 1.5);
-  p.V_max = actuators::MotorVector::Constant(1, 24.0);
+  const manipulator::Chain one = testing::OneJointChain();
+  const actuators::DcMotorParameters p = testing::OneJointMotor();
 
   SlidingModeControllerOptions o;  // λ = 10, Φ = 0.01, a = 0.4, ω = 10
   const double t = 0.1, beta_hat = 100.0, scale = 1 + 0.4 * std::sin(1.0);

@@ -20,6 +20,31 @@ namespace rled::controllers::testing {
 
 using manipulator::JointVectord;
 
+/// One joint about z (parallel to gravity: g = 0, C = 0) with M = I_zz + MM = 0.3 + 0.2 =
+/// 0.5 kg·m² and D = 0.5: the controllers' hand-computed cases.
+inline manipulator::Chain OneJointChain() {
+  manipulator::RevoluteJoint joint;
+  joint.name = "j1";
+  joint.rotor_inertia = 0.2;
+  joint.viscous_friction = 0.5;
+  manipulator::Link link;
+  link.name = "l1";
+  link.inertia.mass = 2.0;
+  link.inertia.inertia_about_com = Eigen::Vector3d(0.1, 0.1, 0.3).asDiagonal();
+  return manipulator::Chain("one joint", {manipulator::Segment{joint, link}});
+}
+
+/// Its motor: R = 2 Ω, L = 0.01 H, K_t = 3 N·m/A, K_v = 1.5 V·s/rad, V_max = 24 V.
+inline actuators::DcMotorParameters OneJointMotor() {
+  actuators::DcMotorParameters p;
+  p.R = actuators::MotorVector::Constant(1, 2.0);
+  p.L = actuators::MotorVector::Constant(1, 0.01);
+  p.K_t = actuators::MotorVector::Constant(1, 3.0);
+  p.K_v = actuators::MotorVector::Constant(1, 1.5);
+  p.V_max = actuators::MotorVector::Constant(1, 24.0);
+  return p;
+}
+
 /// w_R(t) (N·m) and w_A(t) (V), each of n entries.
 using DisturbanceFunction =
     std::function<void(double t, Eigen::Ref<Eigen::VectorXd> w_R, Eigen::Ref<Eigen::VectorXd> w_A)>;
