@@ -161,6 +161,9 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("absolute_tolerance", s.integrator_settings.absolute_tolerance, Positive());
     v.Value("max_step", s.integrator_settings.max_step, NonNegative());
     v.Value("initial_step", s.integrator_settings.initial_step, NonNegative());
+    v.Value("max_order", s.integrator_settings.max_order, Between(0, 12, "must be in 0..12 (0: the method's highest)"));
+    v.Value("max_error_test_failures", s.integrator_settings.max_error_test_failures,
+            Between(1, 1000, "must be in 1..1000"));
   });
   v.Value("duration_s", s.duration_s, Positive());
   v.Value("log_period_s", s.log_period_s, NonNegative());
@@ -706,6 +709,10 @@ void ValidateScenario(const Scenario& scenario) {
                                   FormatNumber(d->noise_options.f_max_hz) + ", got " +
                                   FormatNumber(d->noise_options.f_min_hz));
     }
+  }
+  if (scenario.integrator == "cvode-bdf" && scenario.integrator_settings.max_order > 5) {
+    throw std::invalid_argument("scenario: integrator.max_order: must be in 0..5 for cvode-bdf (0: 5), got " +
+                                std::to_string(scenario.integrator_settings.max_order));
   }
   if (scenario.trajectory.kind == "segments" && scenario.trajectory.segments.empty()) {
     throw std::invalid_argument("scenario: trajectory.segments: kind 'segments' needs at least one segment");

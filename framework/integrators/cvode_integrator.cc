@@ -236,6 +236,7 @@ struct CvodeIntegrator::Impl {
     if (ls != nullptr) SUNLinSolFree(ls);
     if (matrix != nullptr) SUNMatDestroy(matrix);
     if (ewt != nullptr) N_VDestroy(ewt);
+    if (local_errors != nullptr) N_VDestroy(local_errors);
     if (dky != nullptr) N_VDestroy(dky);
     if (y != nullptr) N_VDestroy(y);
     if (sunctx != nullptr) SUNContext_Free(&sunctx);
@@ -245,7 +246,8 @@ struct CvodeIntegrator::Impl {
   int n = 0;
   SUNContext sunctx = nullptr;
   N_Vector y = nullptr;    // CVODE's initial state and output vector
-  N_Vector ewt = nullptr;  // CVODE's error weights, copied for the FD Jacobian
+  N_Vector ewt = nullptr;  // CVODE's error weights (FD Jacobian, failure reports)
+  N_Vector local_errors = nullptr;  // CVODE's local error estimate, for failure reports
   N_Vector dky = nullptr;  // CVodeGetDky's output (dense output)
   SUNMatrix matrix = nullptr;
   SUNLinearSolver ls = nullptr;
@@ -441,6 +443,9 @@ CvodeIntegrator::CvodeIntegrator(CvodeOptions options) : options_(std::move(opti
          options_.method == CvodeOptions::Method::kBdf ? "lie in [0, 5] for BDF (0: 5)"
                                                        : "lie in [0, 12] for Adams (0: 12)");
   }
+  if (options_.max_error_test_failures < 1) {
+    fail("max_error_test_failures", std::to_string(options_.max_error_test_failures), "be at least 1");
+  }
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
@@ -497,6 +502,10 @@ void CvodeIntegrator::DoInitialize() {
   check_ptr(impl.y, "N_VNew_Serial");
   impl.dky = N_VClone(impl.y);
   check_ptr(impl.dky, "N_VClone");
+  impl.ewt = N_VClone(impl.y);
+  check_ptr(impl.ewt, "N_VClone");
+  impl.local_errors = N_VClone(impl.y);
+  check_ptr(impl.local_errors, "N_VClone");
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(impl.y), impl.n) = impl.x_last;
 
   const bool bdf = options_.method == CvodeOptions::Method::kBdf;
@@ -523,8 +532,6 @@ void CvodeIntegrator::DoInitialize() {
     if (options_.jacobian) {
       check(CVodeSetJacFn(impl.mem, &CvodeCallbacks::Jacobian), "CVodeSetJacFn");
     } else if (options_.finite_difference_jacobian == CvodeOptions::FiniteDifferenceJacobian::kRled) {
-      impl.ewt = N_VClone(impl.y);
-      check_ptr(impl.ewt, "N_VClone");
       check(CVodeSetJacFn(impl.mem, &CvodeCallbacks::FiniteDifferenceJacobian), "CVodeSetJacFn");
     }  // else CVODE's own difference quotients (no CVodeSetJacFn)
   } else {
@@ -538,6 +545,7 @@ void CvodeIntegrator::DoInitialize() {
   if (options_.max_step > 0.0) check(CVodeSetMaxStep(impl.mem, options_.max_step), "CVodeSetMaxStep");
   if (options_.initial_step > 0.0) check(CVodeSetInitStep(impl.mem, options_.initial_step), "CVodeSetInitStep");
   if (options_.max_order > 0) check(CVodeSetMaxOrd(impl.mem, options_.max_order), "CVodeSetMaxOrd");
+  check(CVodeSetMaxErrTestFails(impl.mem, options_.max_error_test_failures), "CVodeSetMaxErrTestFails");
 }
 
 void CvodeIntegrator::DoReset() {
@@ -632,10 +640,32 @@ void CvodeIntegrator::ThrowCvodeFailure(int flag, double t) {
   std::string message = "integrator '" + name() + "': CVODE failed at t = " + FormatDouble(t, 17) + " s with " +
                         FlagName(flag) + " (flag " + std::to_string(flag) + ")";
   if (!impl_->message.empty()) message += ": " + impl_->message;
+  if (flag == CV_ERR_FAILURE) message += ErrorTestSuffix();
   // A NaN or Inf derivative on the way to this t_stop (reported to CVODE as
   // recoverable) is the likely cause of the failure: name it.
   message += NonFiniteSuffix();
   throw SimulationError(message, t, system().GetPath());
+}
+
+// Which state failed the error test: the component with the largest weighted local
+// error estimate |e_i| / (rtol |x_i| + atol), named by the system, with its value.
+std::string CvodeIntegrator::ErrorTestSuffix() const {
+  Impl& impl = *impl_;
+  if (impl.mem == nullptr || impl.n == 0 || CVodeGetEstLocalErrors(impl.mem, impl.local_errors) < 0 ||
+      CVodeGetErrWeights(impl.mem, impl.ewt) < 0) {
+    return std::string();
+  }
+  const double* e = N_VGetArrayPointer(impl.local_errors);
+  const double* w = N_VGetArrayPointer(impl.ewt);
+  const auto& x = impl.x_last;  // the last accepted state, where the failed step began
+  int worst = 0;
+  for (int i = 1; i < impl.n; ++i) {
+    if (std::abs(e[i] * w[i]) > std::abs(e[worst] * w[worst])) worst = i;
+  }
+  if (!(std::abs(e[worst] * w[worst]) > 0.0)) return std::string();
+  return "; the error test failed on " + system().DescribeContinuousState(worst) + " (value " +
+         FormatDouble(x[worst], 6) + ", local error estimate " + FormatDouble(e[worst], 3) + ", " +
+         FormatDouble(std::abs(e[worst] * w[worst]), 3) + " times its tolerance)";
 }
 
 std::string CvodeIntegrator::NonFiniteSuffix() const {

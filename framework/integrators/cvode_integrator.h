@@ -33,6 +33,15 @@ struct CvodeOptions {
   /// Highest order; 0: the method's maximum (5 for BDF, 12 for Adams). Lower it
   /// (e.g. 2 for BDF) when the system has eigenvalues near the imaginary axis.
   int max_order = 0;
+  /// Most error-test failures within one step before CV_ERR_FAILURE (CVODE's maxnef,
+  /// whose default is 7). After the third failure CVODE cuts the step by about 10× per
+  /// failure, so 7 failures reach only ~1e-5 of the step that failed. A stiff system
+  /// whose fast modes must be resolved again after a long high-order step needs more:
+  /// the paper's closed loop inside the boundary layer (fast modes ≈ β̂/Φ ≈ 5e7 s⁻¹)
+  /// sometimes needs h to fall from 8e-3 s to 1.5e-9 s in one step, 8 failures
+  /// (docs/integrators.md). 20 lets h fall by ~1e-15; the accepted steps and the
+  /// result are the same as with 7 whenever 7 suffice.
+  int max_error_test_failures = 20;
   /// J = ∂f/∂x at (t, x), written into the n×n `jacobian`, with the other inputs
   /// and the discrete state as in the context. Empty: J is approximated by finite
   /// differences (see finite_difference_jacobian), n derivative evaluations each
@@ -126,6 +135,7 @@ class CvodeIntegrator final : public Integrator {
   // "; last non-finite derivative: ..." naming what TryEvalDerivatives() last found
   // on the way to the current t_stop, or "".
   std::string NonFiniteSuffix() const;
+  std::string ErrorTestSuffix() const;
 
   // Called by CVODE (C linkage-compatible static functions, see the .cc).
   friend struct CvodeCallbacks;

@@ -30,6 +30,8 @@ std::unique_ptr<Integrator> MakeIntegrator(std::string_view name, const Integrat
     options.absolute_tolerance = settings.absolute_tolerance;
     options.max_step = settings.max_step;
     options.initial_step = settings.initial_step;
+    options.max_order = settings.max_order;
+    options.max_error_test_failures = settings.max_error_test_failures;
     return std::make_unique<CvodeIntegrator>(options);
   }
   std::string known;

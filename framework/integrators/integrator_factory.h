@@ -18,6 +18,8 @@ struct IntegratorSettings {
   double absolute_tolerance = 1e-9;  // dopri54, cvode-*
   double max_step = 0.0;             // s, 0: unlimited
   double initial_step = 0.0;         // s, 0: automatic
+  int max_order = 0;                 // cvode-*: highest order, 0: the method's (BDF 5, Adams 12)
+  int max_error_test_failures = 20;  // cvode-*: per step (CvodeOptions::max_error_test_failures)
 };
 
 /// The names MakeIntegrator() accepts: "euler", "rk4", "dopri54", "cvode-bdf", "cvode-adams".

@@ -181,6 +181,36 @@ TEST(ScenarioRunTest, TightToleranceRunAgreesWithTheDefaultOne) {
   EXPECT_NEAR(a.summary.reaching_time_s, b.summary.reaching_time_s, 5e-3);
 }
 
+// Gains near the paper's where, at t = 0.6 s, a step of 7.7e-3 s at order 5 is
+// followed by one that must shrink to 1.5e-9 s: the wrist currents' fast modes
+// (≈ β̂/Φ = 4.6e7 s⁻¹) are resolved again, 8 error-test failures in one step (more
+// than CVODE's default of 7 allow; docs/integrators.md). With rled's default the run
+// goes on and agrees with a tight-tolerance run.
+TEST(ScenarioRunTest, GainsNeedingAStepToShrinkAMillionfoldRunAndAgreeWithATightRun) {
+  Scenario s = PaperScenario();
+  s.controller.lambda = 10.768617103109356;
+  s.controller.phi = 0.007615587623739108;
+  s.controller.gamma = 6228.869324151417;
+  s.duration_s = 0.8;
+  s.steady_from_s = 0.7;
+  Scenario tight = s;
+  tight.integrator_settings.relative_tolerance = 1e-9;
+  tight.integrator_settings.absolute_tolerance = 1e-12;
+  const ScenarioResult a = RunScenario(s);
+  const ScenarioResult b = RunScenario(tight);
+  PrintSummary(a.summary);
+  const VectorLog& la = a.timeseries;
+  const VectorLog& lb = b.timeseries;
+  ASSERT_EQ(la.num_samples(), lb.num_samples());
+  const int q = Column(la, "q_1");
+  double max_dq = 0.0;
+  for (int k = 0; k < la.num_samples(); ++k) {
+    max_dq = std::max(max_dq, (la.data().col(k).segment<6>(q) - lb.data().col(k).segment<6>(q)).cwiseAbs().maxCoeff());
+  }
+  std::printf("max |q - q_tight| = %.3g rad\n", max_dq);
+  EXPECT_LT(max_dq, 1e-5);  // a tenth of the tracking bound Φ/λ²
+}
+
 // Scenario options of issue 4, each in a short run.
 ScenarioResult ShortRun(Scenario s, double duration = 0.3) {
   s.duration_s = duration;

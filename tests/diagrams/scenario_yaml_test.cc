@@ -219,6 +219,22 @@ TEST(ScenarioYamlTest, BadControllerAndDisturbanceKeysNameFileLineAndKey) {
           "band.yaml: scenario: disturbances.w_A.noise.f_min_hz: must be below f_max_hz = 10, got 20")));
 }
 
+TEST(ScenarioYamlTest, CvodeOrderAndErrorTestFailuresAreReadAndChecked) {
+  const Scenario s = ParseScenarioYaml("integrator:\n  max_order: 2\n  max_error_test_failures: 9\n", "cv.yaml");
+  EXPECT_EQ(s.integrator_settings.max_order, 2);
+  EXPECT_EQ(s.integrator_settings.max_error_test_failures, 9);
+  EXPECT_EQ(PaperScenario().integrator_settings.max_error_test_failures, 20);
+  EXPECT_THAT(ScenarioToYaml(s), ::testing::HasSubstr("max_error_test_failures: 9"));
+  EXPECT_THAT([] { ParseScenarioYaml("integrator:\n  max_error_test_failures: 0\n", "nef.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("nef.yaml:2: integrator.max_error_test_failures: must be in 1..1000, got 0")));
+  EXPECT_THAT([] { ParseScenarioYaml("integrator:\n  max_order: 9\n", "ord.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("ord.yaml: scenario: integrator.max_order: must be in 0..5 for cvode-bdf \\(0: 5\\), "
+                               "got 9")));
+  EXPECT_NO_THROW(ParseScenarioYaml("integrator:\n  name: cvode-adams\n  max_order: 9\n", "adams.yaml"));
+}
+
 TEST(ScenarioYamlTest, BadYamlAndMissingFile) {
   EXPECT_THAT([] { ParseScenarioYaml("controller: [1, 2\n", "broken.yaml"); },
               ThrowsMessage<std::invalid_argument>(MatchesRegex("broken.yaml:[0-9]+: not valid YAML: .*")));

@@ -240,6 +240,45 @@ TEST(CvodeIntegratorTest, CvodeFailureNamesTheFlagAndTime) {
   }
 }
 
+// A step that must shrink by many orders of magnitude at once: x₀' jumps from 0 to 1
+// at t = 1, and CVODE arrives 1e-10 s before it (a stop time) with a step grown long
+// while x₀ was constant; no step longer than 1e-10 s passes the error test. Each
+// failed test cuts the step by at most 10×, so CVODE's default of 7 failures per
+// step cannot get there; rled's default (20) can, and the failure with 7 names the
+// state that failed the test.
+TEST(CvodeIntegratorTest, MaxErrorTestFailuresLetsAStepShrinkFarEnough) {
+  test::FunctionSystem system(Eigen::Vector2d(0.0, 1.0),
+                              [](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
+                                xdot[0] = t < 1.0 ? 0.0 : 1.0;
+                                xdot[1] = -1e-3 * x[1];
+                              });
+  const CvodeOptions tight{.relative_tolerance = 1e-10, .absolute_tolerance = 1e-14, .max_error_test_failures = 7};
+  {
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator bdf(tight);
+    bdf.Initialize(system, context.get());
+    RunTo(bdf, *context, 1.0 - 1e-10);
+    try {
+      RunTo(bdf, *context, 100.0);
+      FAIL() << "expected SimulationError";
+    } catch (const SimulationError& e) {
+      EXPECT_THAT(e.what(), ContainsRegex("CV_ERR_FAILURE \\(flag -3\\).*the error test failed on .*index 0 of "
+                                          "'function'.*local error estimate .* times its tolerance"));
+      EXPECT_EQ(e.time(), 1.0 - 1e-10);
+    }
+  }
+  CvodeOptions enough = tight;
+  enough.max_error_test_failures = 20;
+  auto context = system.CreateDefaultContext();
+  CvodeIntegrator bdf(enough);
+  bdf.Initialize(system, context.get());
+  RunTo(bdf, *context, 1.0 - 1e-10);
+  RunTo(bdf, *context, 100.0);
+  EXPECT_NEAR(context->get_continuous_state()[0], 99.0, 1e-6);
+  EXPECT_NEAR(context->get_continuous_state()[1], std::exp(-0.1), 1e-8);
+  EXPECT_GT(Extra(bdf, "error_test_failures"), 7.0);
+}
+
 TEST(CvodeIntegratorTest, MaxNumStepsTowardOneStopTime) {
   test::HarmonicOscillator system(1.0);
   auto context = system.CreateDefaultContext();
@@ -384,6 +423,7 @@ TEST(CvodeIntegratorTest, InvalidOptionsNameTheOption) {
                  "user jacobian is given");
   expect_invalid({.finite_difference_jacobian = static_cast<FdJacobian>(7)}, "finite_difference_jacobian = 7");
   expect_invalid({.linear_solver = static_cast<LinearSolver>(5)}, "linear_solver = 5");
+  expect_invalid({.max_error_test_failures = 0}, "max_error_test_failures = 0; it must be at least 1");
   EXPECT_NO_THROW(CvodeIntegrator({.method = Method::kAdams, .max_order = 12}));
 }
 
