@@ -44,6 +44,9 @@ Scenario PaperScenario() {
   s.integrator_settings = IntegratorSettings{};
   s.integrator_settings.relative_tolerance = 1e-6;
   s.integrator_settings.absolute_tolerance = 1e-9;
+  // Newton solved 5× tighter than CVODE's default: fewer steps and evaluations, and
+  // closer to a tight run (docs/integrators.md, "Nonlinear convergence").
+  s.integrator_settings.nonlinear_convergence_coefficient = 0.02;
   s.duration_s = 8.0;
   s.steady_from_s = 3.0;
   return s;

@@ -164,6 +164,8 @@ void VisitScenario(V& v, Scenario& s) {
     v.Value("max_order", s.integrator_settings.max_order, Between(0, 12, "must be in 0..12 (0: the method's highest)"));
     v.Value("max_error_test_failures", s.integrator_settings.max_error_test_failures,
             Between(1, 1000, "must be in 1..1000"));
+    v.Value("nonlinear_convergence_coefficient", s.integrator_settings.nonlinear_convergence_coefficient,
+            Between(0, 1, "must be in [0, 1] (0: CVODE's 0.1)"));
   });
   v.Value("duration_s", s.duration_s, Positive());
   v.Value("log_period_s", s.log_period_s, NonNegative());

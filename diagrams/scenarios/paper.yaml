@@ -85,6 +85,7 @@ integrator:               # the plant is stiff (MODEL.md §5): an implicit metho
   initial_step: 0         # 0: automatic
   max_order: 0            # cvode-*: highest order, 0: the method's (BDF 5, Adams 12)
   max_error_test_failures: 20  # cvode-*: per step before giving up (CVODE's own default: 7)
+  nonlinear_convergence_coefficient: 0.02  # cvode-*: Newton stops below this (0: CVODE's 0.1)
 
 duration_s: 8
 log_period_s: 1.0e-3      # 0: a sample after every integrator step

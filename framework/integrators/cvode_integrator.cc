@@ -443,6 +443,11 @@ CvodeIntegrator::CvodeIntegrator(CvodeOptions options) : options_(std::move(opti
          options_.method == CvodeOptions::Method::kBdf ? "lie in [0, 5] for BDF (0: 5)"
                                                        : "lie in [0, 12] for Adams (0: 12)");
   }
+  if (!(options_.nonlinear_convergence_coefficient >= 0.0) ||
+      !std::isfinite(options_.nonlinear_convergence_coefficient)) {
+    fail("nonlinear_convergence_coefficient", str(options_.nonlinear_convergence_coefficient),
+         "be finite and >= 0 (0: CVODE's 0.1)");
+  }
   if (options_.max_error_test_failures < 1) {
     fail("max_error_test_failures", std::to_string(options_.max_error_test_failures), "be at least 1");
   }
@@ -546,6 +551,9 @@ void CvodeIntegrator::DoInitialize() {
   if (options_.initial_step > 0.0) check(CVodeSetInitStep(impl.mem, options_.initial_step), "CVodeSetInitStep");
   if (options_.max_order > 0) check(CVodeSetMaxOrd(impl.mem, options_.max_order), "CVodeSetMaxOrd");
   check(CVodeSetMaxErrTestFails(impl.mem, options_.max_error_test_failures), "CVodeSetMaxErrTestFails");
+  if (options_.nonlinear_convergence_coefficient > 0.0) {
+    check(CVodeSetNonlinConvCoef(impl.mem, options_.nonlinear_convergence_coefficient), "CVodeSetNonlinConvCoef");
+  }
 }
 
 void CvodeIntegrator::DoReset() {

@@ -42,6 +42,15 @@ struct CvodeOptions {
   /// (docs/integrators.md). 20 lets h fall by ~1e-15; the accepted steps and the
   /// result are the same as with 7 whenever 7 suffice.
   int max_error_test_failures = 20;
+  /// How exactly each step's nonlinear (Newton or fixed-point) system is solved:
+  /// CVODE stops iterating when the estimated error of the iterate, in the error
+  /// test's weighted norm, is below this coefficient (CVODE's nlscoef); 0: CVODE's
+  /// default, 0.1. Smaller costs more iterations per step but can save steps: on a
+  /// stiff system the iteration error left in the fast components enters the next
+  /// steps' error estimates. The paper's scenario uses 0.02: 41 % fewer steps, 25 %
+  /// fewer derivative evaluations and a result closer to a tight run
+  /// (docs/integrators.md).
+  double nonlinear_convergence_coefficient = 0.0;
   /// J = ∂f/∂x at (t, x), written into the n×n `jacobian`, with the other inputs
   /// and the discrete state as in the context. Empty: J is approximated by finite
   /// differences (see finite_difference_jacobian), n derivative evaluations each

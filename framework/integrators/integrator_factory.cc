@@ -32,6 +32,7 @@ std::unique_ptr<Integrator> MakeIntegrator(std::string_view name, const Integrat
     options.initial_step = settings.initial_step;
     options.max_order = settings.max_order;
     options.max_error_test_failures = settings.max_error_test_failures;
+    options.nonlinear_convergence_coefficient = settings.nonlinear_convergence_coefficient;
     return std::make_unique<CvodeIntegrator>(options);
   }
   std::string known;

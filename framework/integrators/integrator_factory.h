@@ -20,6 +20,7 @@ struct IntegratorSettings {
   double initial_step = 0.0;         // s, 0: automatic
   int max_order = 0;                 // cvode-*: highest order, 0: the method's (BDF 5, Adams 12)
   int max_error_test_failures = 20;  // cvode-*: per step (CvodeOptions::max_error_test_failures)
+  double nonlinear_convergence_coefficient = 0.0;  // cvode-*: 0: CVODE's 0.1 (CvodeOptions)
 };
 
 /// The names MakeIntegrator() accepts: "euler", "rk4", "dopri54", "cvode-bdf", "cvode-adams".

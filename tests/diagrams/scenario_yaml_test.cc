@@ -224,6 +224,13 @@ TEST(ScenarioYamlTest, CvodeOrderAndErrorTestFailuresAreReadAndChecked) {
   EXPECT_EQ(s.integrator_settings.max_order, 2);
   EXPECT_EQ(s.integrator_settings.max_error_test_failures, 9);
   EXPECT_EQ(PaperScenario().integrator_settings.max_error_test_failures, 20);
+  EXPECT_EQ(PaperScenario().integrator_settings.nonlinear_convergence_coefficient, 0.02);
+  EXPECT_EQ(ParseScenarioYaml("integrator:\n  nonlinear_convergence_coefficient: 0\n", "nl.yaml")
+                .integrator_settings.nonlinear_convergence_coefficient,
+            0.0);
+  EXPECT_THAT([] { ParseScenarioYaml("integrator:\n  nonlinear_convergence_coefficient: 2\n", "nl.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "nl.yaml:2: integrator.nonlinear_convergence_coefficient: must be in \\[0, 1\\].*, got 2")));
   EXPECT_THAT(ScenarioToYaml(s), ::testing::HasSubstr("max_error_test_failures: 9"));
   EXPECT_THAT([] { ParseScenarioYaml("integrator:\n  max_error_test_failures: 0\n", "nef.yaml"); },
               ThrowsMessage<std::invalid_argument>(

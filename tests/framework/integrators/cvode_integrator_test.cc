@@ -373,6 +373,24 @@ TEST(CvodeIntegratorTest, OptionsReachCvode) {
   EXPECT_GE(bdf.get_statistics().steps, 100);
 }
 
+// nonlinear_convergence_coefficient reaches CVODE: a tighter Newton stop needs more
+// iterations per step on Robertson, and the answer stays right.
+TEST(CvodeIntegratorTest, NonlinearConvergenceCoefficientReachesCvode) {
+  auto iterations_per_step = [](double coefficient) {
+    test::Robertson system;
+    auto context = system.CreateDefaultContext();
+    CvodeIntegrator bdf({.relative_tolerance = 1e-6, .absolute_tolerance = 1e-10,
+                         .nonlinear_convergence_coefficient = coefficient});
+    bdf.Initialize(system, context.get());
+    RunTo(bdf, *context, 40.0);
+    ExpectRobertsonAt40(context->get_continuous_state(), 1e-4);
+    return Extra(bdf, "nonlinear_iterations") / static_cast<double>(bdf.get_statistics().steps);
+  };
+  const double cvode_default = iterations_per_step(0.0);
+  EXPECT_EQ(iterations_per_step(0.1), cvode_default);  // 0 means CVODE's 0.1
+  EXPECT_GT(iterations_per_step(1e-3), 1.1 * cvode_default);
+}
+
 TEST(CvodeIntegratorTest, RunsUnderTheSimulatorWithObserversAndReinitialization) {
   test::HarmonicOscillator system(1.0);
   Simulator simulator(system);
@@ -424,6 +442,8 @@ TEST(CvodeIntegratorTest, InvalidOptionsNameTheOption) {
   expect_invalid({.finite_difference_jacobian = static_cast<FdJacobian>(7)}, "finite_difference_jacobian = 7");
   expect_invalid({.linear_solver = static_cast<LinearSolver>(5)}, "linear_solver = 5");
   expect_invalid({.max_error_test_failures = 0}, "max_error_test_failures = 0; it must be at least 1");
+  expect_invalid({.nonlinear_convergence_coefficient = -0.1}, "nonlinear_convergence_coefficient = -0.1; it must be");
+  expect_invalid({.nonlinear_convergence_coefficient = std::nan("")}, "nonlinear_convergence_coefficient = nan");
   EXPECT_NO_THROW(CvodeIntegrator({.method = Method::kAdams, .max_order = 12}));
 }
 
