@@ -175,15 +175,29 @@ GeometricInverseKinematics::GeometricInverseKinematics(const std::vector<DhParam
 }
 
 IkResult GeometricInverseKinematics::Solve(const Eigen::Isometry3d& tool_pose) const {
-  return SolveImpl(tool_pose, nullptr);
+  return SolveImpl(tool_pose, nullptr, 0);
 }
 
 IkResult GeometricInverseKinematics::Solve(const Eigen::Isometry3d& tool_pose, const Vector6d& hint) const {
   if (!hint.allFinite()) throw std::invalid_argument("GeometricInverseKinematics::Solve: the hint is not finite");
-  return SolveImpl(tool_pose, &hint);
+  return SolveImpl(tool_pose, &hint, 0);
 }
 
-IkResult GeometricInverseKinematics::SolveImpl(const Eigen::Isometry3d& tool_pose, const Vector6d* hint) const {
+IkResult GeometricInverseKinematics::SolveOne(const Eigen::Isometry3d& tool_pose, int number) const {
+  BranchOfSolution(number);  // throws std::out_of_range outside 1..8
+  return SolveImpl(tool_pose, nullptr, number);
+}
+
+IkResult GeometricInverseKinematics::SolveImpl(const Eigen::Isometry3d& tool_pose, const Vector6d* hint,
+                                               int only) const {
+  // The branch indices (0 for +, 1 for −) of the one solution asked for, or −1: all.
+  int only_shoulder = -1, only_elbow = -1, only_wrist = -1;
+  if (only != 0) {
+    const IkBranch branch = BranchOfSolution(only);
+    only_shoulder = branch.shoulder > 0 ? 0 : 1;
+    only_elbow = branch.elbow > 0 ? 0 : 1;
+    only_wrist = branch.wrist > 0 ? 0 : 1;
+  }
   if (!tool_pose.matrix().allFinite()) {
     throw std::invalid_argument("GeometricInverseKinematics::Solve: the tool pose is not finite");
   }
@@ -245,7 +259,7 @@ IkResult GeometricInverseKinematics::SolveImpl(const Eigen::Isometry3d& tool_pos
     reach.max_reach = max_reach;
     reach.reachable = e_norm <= max_reach + options_.reach_tolerance &&
                       e_norm >= min_reach - options_.reach_tolerance && e_norm > 0.0;
-    if (!reach.reachable) continue;
+    if (!reach.reachable || (only_shoulder >= 0 && shoulder != only_shoulder)) continue;
     const double theta1 = shoulder == 0 ? theta1_plus : theta1_plus + kPi;
     const double c1 = shoulder == 0 ? c1_plus : -c1_plus;
     const double s1 = shoulder == 0 ? s1_plus : -s1_plus;
@@ -254,6 +268,7 @@ IkResult GeometricInverseKinematics::SolveImpl(const Eigen::Isometry3d& tool_pos
     const double b2 = std::acos(Clamp1((c_ * c_ + a2_ * a2_ - e_norm * e_norm) / (2.0 * c_ * a2_)));
     const double b3 = std::acos(Clamp1((e_norm * e_norm + a2_ * a2_ - c_ * c_) / (2.0 * e_norm * a2_)));
     for (int elbow = 0; elbow < 2; ++elbow) {
+      if (only_elbow >= 0 && elbow != only_elbow) continue;
       const double theta2 = elbow == 0 ? b3 + b4 : b4 - b3;
       const double theta3 = elbow == 0 ? kPi + b1_ + b2 : kPi + b1_ - b2;
       // Step 5: R03 = Rz(θ1) Rx(90°) Rz(θ2 + θ3) Rx(90°), in closed form.
@@ -288,6 +303,7 @@ IkResult GeometricInverseKinematics::SolveImpl(const Eigen::Isometry3d& tool_pos
         theta6_plus = std::atan2(z4.dot(x6), z4.dot(y6));
       }
       for (int wrist = 0; wrist < 2; ++wrist) {
+        if (only_wrist >= 0 && wrist != only_wrist) continue;
         // Wrist (−): q5 → −q5 and z4 → −z4, so q4 and q6 turn by π.
         const double flip = wrist == 0 ? 0.0 : kPi;
         const double theta[6] = {theta1, theta2, theta3, theta4_plus + flip,

@@ -95,11 +95,18 @@ class GeometricInverseKinematics {
   IkResult Solve(const Eigen::Isometry3d& tool_pose) const;
   /// The same; in singular poses the free joint (q1 or q4) is taken from `hint`.
   IkResult Solve(const Eigen::Isometry3d& tool_pose, const Vector6d& hint) const;
+  /// Only solution `number` (1..8, MODEL.md §1; std::out_of_range otherwise), for a
+  /// caller that tracks one: the same numbers bit for bit as Solve() gives for it, at
+  /// about a quarter of the cost. `status`, `num_solutions` (0 or 1) and `wrist_sine`
+  /// describe that solution's branch alone (a singular wrist on another branch does not
+  /// count); `reach` is filled for both q1 branches as in Solve().
+  IkResult SolveOne(const Eigen::Isometry3d& tool_pose, int number) const;
 
   const GeometricIkOptions& options() const { return options_; }
 
  private:
-  IkResult SolveImpl(const Eigen::Isometry3d& tool_pose, const Vector6d* hint) const;
+  // only: 0 for every solution, else the one solution number to compute.
+  IkResult SolveImpl(const Eigen::Isometry3d& tool_pose, const Vector6d* hint, int only) const;
 
   double d1_, a1_, a2_, a3_, d4_, d6_;
   std::array<double, 6> offsets_;

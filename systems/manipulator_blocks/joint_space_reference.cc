@@ -94,7 +94,7 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = Eigen::Map<const Eigen::Matrix3d>(rotation.data());
   pose.translation() = position;
-  const IkResult ik = ik_.Solve(pose);
+  const IkResult ik = ik_.SolveOne(pose, options_.solution_number);
   if (ik.status != IkStatus::kSolved || !ik.has_solution(options_.solution_number)) {
     Fail(context, "the desired pose has no usable IK solution " + std::to_string(options_.solution_number) + " (" +
                       std::string(ToString(ik.status)) + ": " + ik.reason() + ")");

@@ -210,6 +210,17 @@ void BM_Rled_InverseKinematics(benchmark::State& state) {
   }
   state.SetLabel("analytic, all 8 solutions");
 }
+// One numbered solution (the IK block's call: it tracks solution 2).
+void BM_Rled_InverseKinematicsOne(benchmark::State& state) {
+  const GeometricInverseKinematics ik = paper_arm::MakeInverseKinematics();
+  const States& s = TheStates();
+  int k = 0;
+  for (auto _ : state) {
+    IkResult result = ik.SolveOne(s.poses[static_cast<size_t>(k++ & (kStates - 1))], 2);
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetLabel("analytic, solution 2 only");
+}
 
 // Numeric IK with Ipopt, one solution from the same warm start as KDL's LMA, to 1e-9 m and
 // 1e-9 rad (KDL: L = 1, eps = 1e-9 on the norm of the 6-vector error, a comparable stop).
@@ -360,6 +371,7 @@ BENCHMARK(BM_Kdl_ForwardDynamics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_CrbaForwardDynamics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_OperationalToJointSpace)->Arg(0)->Arg(1)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_InverseKinematics)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Rled_InverseKinematicsOne)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_InverseKinematics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Rled_NumericInverseKinematics)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Kdl_NumericInverseKinematics)->Unit(benchmark::kNanosecond);
@@ -404,6 +416,7 @@ int main(int argc, char** argv) {
       {"forward dynamics (ABA)", "ForwardDynamics", "ForwardDynamics"},
       {"forward dynamics (CRBA+LLT)", "CrbaForwardDynamics", "ForwardDynamics"},
       {"IK: analytic 8 vs LMA 1", "InverseKinematics", "InverseKinematics"},
+      {"IK: analytic 1 vs LMA 1", "InverseKinematicsOne", "InverseKinematics"},
       {"IK: numeric vs LMA, 1e-9", "NumericInverseKinematics", "NumericInverseKinematics"},
   };
   for (const auto& pair : kPairs) {

@@ -107,6 +107,57 @@ TEST_F(GeometricIkTest, RoundTripOfRandomConfigurations) {
   EXPECT_EQ(checked, 2000);
 }
 
+// SolveOne computes one numbered solution: bitwise the one Solve() gives, no other.
+TEST_F(GeometricIkTest, SolveOneGivesExactlySolvesSolution) {
+  std::mt19937 rng(72);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Vector6d q = testing::RandomJointVector(rng, 6, kPi);
+    const Eigen::Isometry3d pose = Fk(q);
+    const IkResult all = ik_.Solve(pose);
+    ASSERT_EQ(all.status, IkStatus::kSolved);
+    for (int k = 1; k <= 8; ++k) {
+      const IkResult one = ik_.SolveOne(pose, k);
+      ASSERT_EQ(one.status, IkStatus::kSolved) << one.reason();
+      ASSERT_EQ(one.num_solutions, 1);
+      for (int other = 1; other <= 8; ++other) EXPECT_EQ(one.has_solution(other), other == k);
+      EXPECT_EQ(one.solution(k), all.solution(k)) << "solution " << k << " of trial " << trial;
+      EXPECT_GE(one.wrist_sine, all.wrist_sine);
+      EXPECT_EQ(one.reach[0].distance, all.reach[0].distance);
+      EXPECT_EQ(one.reach[1].distance, all.reach[1].distance);
+    }
+  }
+  EXPECT_THROW(ik_.SolveOne(Fk(Vector6d::Zero()), 0), std::out_of_range);
+  EXPECT_THROW(ik_.SolveOne(Fk(Vector6d::Zero()), 9), std::out_of_range);
+}
+
+// With q5 = 0 only the elbow branch that has it is singular: SolveOne reports the
+// singularity for the solutions of that branch alone; out of reach is out of reach.
+TEST_F(GeometricIkTest, SolveOneJudgesItsOwnBranch) {
+  Vector6d q;
+  q << 0, kPi / 2, 0, 0, 0, 0;
+  const Eigen::Isometry3d pose = Fk(q);
+  int singular = 0, solved = 0;
+  for (int k = 1; k <= 8; ++k) {
+    const IkResult one = ik_.SolveOne(pose, k);
+    ASSERT_TRUE(one.has_solution(k));
+    EXPECT_LT(PoseError(Fk(one.solution(k)), pose), 1e-12) << k;
+    if (one.wrist_sine < ik_.options().singularity_tolerance) {
+      EXPECT_EQ(one.status, IkStatus::kSingularWrist) << k;
+      ++singular;
+    } else {
+      EXPECT_EQ(one.status, IkStatus::kSolved) << k;
+      ++solved;
+    }
+  }
+  EXPECT_GT(singular, 0);
+  EXPECT_GT(solved, 0);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() << 5.0, 0.0, 0.5;
+  const IkResult unreachable = ik_.SolveOne(far, 2);
+  EXPECT_EQ(unreachable.status, IkStatus::kUnreachable);
+  EXPECT_FALSE(unreachable.has_solution(2));
+}
+
 // An arm of the same structure with a shoulder offset a1 ≠ 0 and joint offsets: the
 // q1(−) branch may be out of reach, then 4 solutions; all found ones reproduce the pose.
 TEST(GeometricIkGeneralGeometryTest, RoundTripWithShoulderOffsetAndJointOffsets) {
