@@ -82,7 +82,7 @@ class Diagram final : public System {
   std::vector<std::vector<std::pair<int, int>>> exported_inputs_;
   std::vector<OutputNode> exported_outputs_;
   std::vector<OutputNode> eval_order_;
-  std::vector<int> all_nodes_;
+  std::vector<int> all_nodes_;  // the nodes some input or diagram output reads, in order
   // For each exported output: the nodes (indices into eval_order_) it needs, in order.
   std::vector<std::vector<int>> output_nodes_;
   // feedthrough_[k][j]: diagram output j depends directly on diagram input k.

@@ -228,8 +228,24 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     diagram->AddOutputPort(output_names_[j], systems_[static_cast<std::size_t>(s)]->get_output_port(p).size());
   }
   for (int n : order) diagram->eval_order_.push_back(nodes[static_cast<std::size_t>(n)]);
-  diagram->all_nodes_.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) diagram->all_nodes_[k] = static_cast<int>(k);
+  // EvalAllOutputs() computes only the outputs something reads: a subsystem input (with
+  // or without feedthrough: derivatives and updates read inputs too) or a diagram
+  // output. An unconnected output (e.g. a trajectory's jerk beside a jerk-free
+  // controller) costs nothing; calling its port directly still computes it.
+  std::vector<bool> consumed(static_cast<std::size_t>(num_nodes), false);
+  for (const auto& inputs : sources_) {
+    for (const Diagram::InputSource& src : inputs) {
+      if (src.kind == Diagram::InputSource::Kind::kOutput) {
+        consumed[static_cast<std::size_t>(first_node[static_cast<std::size_t>(src.system)] + src.index)] = true;
+      }
+    }
+  }
+  for (const auto& [s, p] : exported_outputs_) {
+    consumed[static_cast<std::size_t>(first_node[static_cast<std::size_t>(s)] + p)] = true;
+  }
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (consumed[static_cast<std::size_t>(order[k])]) diagram->all_nodes_.push_back(static_cast<int>(k));
+  }
 
   // For each exported output: the nodes it needs (transitively), in evaluation order,
   // and which diagram inputs it depends on directly.

@@ -1,5 +1,8 @@
 #include "rled/framework/diagram.h"
 
+#include <string>
+#include <utility>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -84,7 +87,7 @@ TEST(DiagramTest, NestedDiagramIsASystem) {
 // y = 1, counting how often it is computed.
 class CountingSource final : public LeafSystem {
  public:
-  explicit CountingSource(int* calls) : LeafSystem("source"), calls_(calls) {
+  explicit CountingSource(int* calls, std::string name = "source") : LeafSystem(std::move(name)), calls_(calls) {
     DeclareOutputPort("y", 1, [this](const Context&, Eigen::Ref<Eigen::VectorXd> y) {
       ++*calls_;
       y.setOnes();
@@ -124,6 +127,27 @@ TEST(DiagramTest, PublishEvaluatesOutputsOnlyForHandlersThatReadInputs) {
     EXPECT_EQ(calls, reads_input ? 1 : 0);
     EXPECT_EQ(seen, reads_input ? 1.0 : -1.0);
   }
+}
+
+// Only outputs that something reads are computed for derivatives: an unconnected one
+// costs nothing, yet its port still computes it when asked directly.
+TEST(DiagramTest, UnreadOutputsAreNotComputedForDerivatives) {
+  int read_calls = 0, unread_calls = 0;
+  DiagramBuilder builder("partly_read");
+  auto* read = builder.AddSystem<CountingSource>(&read_calls);
+  auto* unread = builder.AddSystem<CountingSource>(&unread_calls, "unread");
+  auto* integrator = builder.AddSystem<TestIntegrator>("integrator", 1, 0.0);
+  builder.Connect(*read, *integrator);
+  auto diagram = builder.Build();
+  auto context = diagram->CreateDefaultContext();
+  Eigen::VectorXd xdot(1);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[0], 1.0);
+  EXPECT_EQ(read_calls, 1);
+  EXPECT_EQ(unread_calls, 0);
+  const Context& unread_context = diagram->GetSubsystemContext(*unread, *context);
+  EXPECT_EQ(unread->get_output_port(0).Eval(unread_context)[0], 1.0);
+  EXPECT_EQ(unread_calls, 1);
 }
 
 TEST(DiagramTest, ForeignContextIsRejectedNamingBothSystems) {
