@@ -204,6 +204,99 @@ int RledFree(SUNLinearSolver s) {
   return SUNLS_SUCCESS;
 }
 
+// z = a x + b y for CVODE's serial vectors: N_VLinearSum_Serial (SUNDIALS 6.4,
+// nvector_serial.c) case for case, so every element is computed by the same
+// operations and the result is bit for bit SUNDIALS', but as contiguous Eigen
+// expressions that the compiler vectorises (SUNDIALS' Debian build runs them one
+// element at a time: ~430 instructions per call for n = 19, 6 % of a paper run).
+void RledLinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  const Eigen::Index n = NV_LENGTH_S(x);
+  Eigen::Map<Eigen::ArrayXd> xv(NV_DATA_S(x), n), yv(NV_DATA_S(y), n), zv(NV_DATA_S(z), n);
+  constexpr sunrealtype one = 1.0;
+  // y ← a x + y and x ← b y + x (BLAS axpy), each with its own ±1 cases.
+  auto axpy = [](sunrealtype c, Eigen::Map<Eigen::ArrayXd>& from, Eigen::Map<Eigen::ArrayXd>& to) {
+    if (c == one) {
+      to += from;
+    } else if (c == -one) {
+      to -= from;
+    } else {
+      to += c * from;
+    }
+  };
+  if (b == one && z == y) return axpy(a, xv, yv);
+  if (a == one && z == x) return axpy(b, yv, xv);
+  if (a == one && b == one) {
+    zv = xv + yv;
+  } else if ((a == one && b == -one) || (a == -one && b == one)) {
+    if (a == one) {
+      zv = xv - yv;
+    } else {
+      zv = yv - xv;
+    }
+  } else if (a == one || b == one) {  // z = c v1 + v2
+    if (a == one) {
+      zv = b * yv + xv;
+    } else {
+      zv = a * xv + yv;
+    }
+  } else if (a == -one || b == -one) {  // z = c v1 − v2
+    if (a == -one) {
+      zv = b * yv - xv;
+    } else {
+      zv = a * xv - yv;
+    }
+  } else if (a == b) {
+    zv = a * (xv + yv);
+  } else if (a == -b) {
+    zv = a * (xv - yv);
+  } else {
+    zv = a * xv + b * yv;
+  }
+}
+
+// z = c x (N_VScale_Serial: z = x, −x or c x, each exactly c x elementwise).
+void RledScale(sunrealtype c, N_Vector x, N_Vector z) {
+  const Eigen::Index n = NV_LENGTH_S(x);
+  Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(z), n) = c * Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(x), n);
+}
+
+void UseRledVectorOperations(N_Vector v) {
+  v->ops->nvlinearsum = RledLinearSum;
+  v->ops->nvscale = RledScale;
+}
+
+// CVODE's Newton matrix M = I − γJ is rebuilt from its saved J at every setup:
+// SUNMatCopy (J → M) and SUNMatScaleAddI (M ← c M + I). SUNDIALS' dense versions go
+// through column pointers one element at a time; these do the same operations on
+// the contiguous column-major storage (the same bits). Clones (CVODE's saved J)
+// get them too.
+int RledMatCopy(SUNMatrix from, SUNMatrix to) {
+  if (SM_ROWS_D(from) != SM_ROWS_D(to) || SM_COLUMNS_D(from) != SM_COLUMNS_D(to)) return SUNMAT_ILL_INPUT;
+  std::copy_n(SM_DATA_D(from), SM_LDATA_D(from), SM_DATA_D(to));
+  return SUNMAT_SUCCESS;
+}
+
+int RledMatScaleAddI(sunrealtype c, SUNMatrix a) {
+  Eigen::Map<Eigen::MatrixXd> m(SM_DATA_D(a), SM_ROWS_D(a), SM_COLUMNS_D(a));
+  m *= c;
+  m.diagonal().array() += 1.0;
+  return SUNMAT_SUCCESS;
+}
+
+SUNMatrix RledMatClone(SUNMatrix a);
+
+void UseRledMatrixOperations(SUNMatrix a) {
+  a->ops->copy = RledMatCopy;
+  a->ops->scaleaddi = RledMatScaleAddI;
+  a->ops->clone = RledMatClone;
+}
+
+SUNMatrix RledMatClone(SUNMatrix a) {
+  SUNMatrix b = SUNDenseMatrix(SM_ROWS_D(a), SM_COLUMNS_D(a), a->sunctx);
+  if (b != nullptr) UseRledMatrixOperations(b);
+  return b;
+}
+
 // nullptr on failure.
 SUNLinearSolver MakeRledDenseSolver(int n, SUNContext sunctx) {
   SUNLinearSolver s = SUNLinSolNewEmpty(sunctx);
@@ -448,6 +541,10 @@ CvodeIntegrator::CvodeIntegrator(CvodeOptions options) : options_(std::move(opti
     fail("nonlinear_convergence_coefficient", str(options_.nonlinear_convergence_coefficient),
          "be finite and >= 0 (0: CVODE's 0.1)");
   }
+  if (options_.vector_operations != CvodeOptions::VectorOperations::kRled &&
+      options_.vector_operations != CvodeOptions::VectorOperations::kSundials) {
+    fail("vector_operations", std::to_string(static_cast<int>(options_.vector_operations)), "be kRled or kSundials");
+  }
   if (options_.max_error_test_failures < 1) {
     fail("max_error_test_failures", std::to_string(options_.max_error_test_failures), "be at least 1");
   }
@@ -505,6 +602,8 @@ void CvodeIntegrator::DoInitialize() {
   check(SUNContext_Create(nullptr, &impl.sunctx), "SUNContext_Create");
   impl.y = N_VNew_Serial(impl.n, impl.sunctx);
   check_ptr(impl.y, "N_VNew_Serial");
+  // Before any clone: CVODE's own vectors are clones of y and inherit its operations.
+  if (options_.vector_operations == CvodeOptions::VectorOperations::kRled) UseRledVectorOperations(impl.y);
   impl.dky = N_VClone(impl.y);
   check_ptr(impl.dky, "N_VClone");
   impl.ewt = N_VClone(impl.y);
@@ -526,6 +625,7 @@ void CvodeIntegrator::DoInitialize() {
     // states of an arm with motors number a few dozen at most.
     impl.matrix = SUNDenseMatrix(impl.n, impl.n, impl.sunctx);
     check_ptr(impl.matrix, "SUNDenseMatrix");
+    if (options_.vector_operations == CvodeOptions::VectorOperations::kRled) UseRledMatrixOperations(impl.matrix);
     if (options_.linear_solver == CvodeOptions::LinearSolver::kRled) {
       impl.ls = MakeRledDenseSolver(impl.n, impl.sunctx);
       check_ptr(impl.ls, "SUNLinSolNewEmpty");

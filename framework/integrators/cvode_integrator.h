@@ -81,6 +81,15 @@ struct CvodeOptions {
   /// With both, a zero pivot is a recoverable failure (SUNLS_LUFACT_FAIL): CVODE
   /// retries the step shorter.
   enum class LinearSolver { kRled, kSundialsDense } linear_solver = LinearSolver::kRled;
+  /// CVODE's vector arithmetic on its serial N_Vectors.
+  ///  - kRled (default): the elementwise operations CVODE uses most, by rled, case
+  ///    for case SUNDIALS' algorithms as vectorised loops: the same bits at a
+  ///    fraction of the instructions. Vectors: z = a x + b y (N_VLinearSum), z = c x
+  ///    (N_VScale); with kBdf also the dense Newton matrix's copy and M ← c M + I
+  ///    (SUNMatCopy, SUNMatScaleAddI). Reductions (norms, dot products) stay
+  ///    SUNDIALS', whose summation order a vectorised sum would change.
+  ///  - kSundials: all of SUNDIALS' own. Kept to cross-check kRled.
+  enum class VectorOperations { kRled, kSundials } vector_operations = VectorOperations::kRled;
 };
 
 /// SUNDIALS CVODE (Hindmarsh et al., ACM TOMS 31, 2005): variable-order,

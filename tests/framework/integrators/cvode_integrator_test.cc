@@ -441,6 +441,7 @@ TEST(CvodeIntegratorTest, InvalidOptionsNameTheOption) {
                  "user jacobian is given");
   expect_invalid({.finite_difference_jacobian = static_cast<FdJacobian>(7)}, "finite_difference_jacobian = 7");
   expect_invalid({.linear_solver = static_cast<LinearSolver>(5)}, "linear_solver = 5");
+  expect_invalid({.vector_operations = static_cast<CvodeOptions::VectorOperations>(4)}, "vector_operations = 4");
   expect_invalid({.max_error_test_failures = 0}, "max_error_test_failures = 0; it must be at least 1");
   expect_invalid({.nonlinear_convergence_coefficient = -0.1}, "nonlinear_convergence_coefficient = -0.1; it must be");
   expect_invalid({.nonlinear_convergence_coefficient = std::nan("")}, "nonlinear_convergence_coefficient = nan");
@@ -655,6 +656,42 @@ TEST(CvodeIntegratorTest, LinearSolversGiveTheSameTrajectoryOnALargerStiffSystem
 // retries shorter, with a new Jacobian. Made exact here: the first step of a restart
 // is of order 1, so γ = h = initial_step = 2⁻¹⁰, and the first Jacobian the user
 // callback returns is J = 2¹⁰, so M = 1 − 2⁻¹⁰·2¹⁰ = 0.
+// rled's vector and matrix operations (VectorOperations::kRled) compute each element
+// by SUNDIALS' own operations: the runs are bit for bit those with SUNDIALS' (BDF
+// with either linear solver and a user Jacobian, and Adams).
+void ExpectBitwiseSameWithSundialsVectorOperations(const System& system, CvodeOptions options, double t_final) {
+  options.vector_operations = CvodeOptions::VectorOperations::kRled;
+  const Trajectory rled = RunWith(system, options, options.linear_solver, t_final);
+  options.vector_operations = CvodeOptions::VectorOperations::kSundials;
+  const Trajectory sundials = RunWith(system, options, options.linear_solver, t_final);
+  EXPECT_EQ(rled.statistics.steps, sundials.statistics.steps);
+  EXPECT_EQ(rled.statistics.derivative_evaluations, sundials.statistics.derivative_evaluations);
+  EXPECT_GT(rled.statistics.steps, 50);
+  ASSERT_EQ(rled.times.size(), sundials.times.size());
+  for (std::size_t k = 0; k < rled.times.size(); ++k) {
+    ASSERT_EQ(rled.times[k], sundials.times[k]) << "step " << k;
+    ASSERT_EQ(rled.states[k], sundials.states[k]) << "step " << k;
+  }
+}
+
+TEST(CvodeIntegratorTest, RledVectorOperationsGiveBitwiseSundialsTrajectories) {
+  test::Robertson robertson;
+  ExpectBitwiseSameWithSundialsVectorOperations(robertson, {.relative_tolerance = 1e-6, .absolute_tolerance = 1e-10},
+                                                40.0);
+  ExpectBitwiseSameWithSundialsVectorOperations(
+      robertson, {.relative_tolerance = 1e-6, .absolute_tolerance = 1e-10, .linear_solver = LinearSolver::kSundialsDense},
+      40.0);
+  CvodeOptions with_jacobian{.relative_tolerance = 1e-8, .absolute_tolerance = 1e-12};
+  with_jacobian.jacobian = &test::Robertson::Jacobian;
+  ExpectBitwiseSameWithSundialsVectorOperations(robertson, with_jacobian, 1e5);
+  test::VanDerPol van_der_pol(1000.0);
+  ExpectBitwiseSameWithSundialsVectorOperations(van_der_pol, {.relative_tolerance = 1e-6, .absolute_tolerance = 1e-6},
+                                                3000.0);
+  test::HarmonicOscillator oscillator(1.0);
+  ExpectBitwiseSameWithSundialsVectorOperations(
+      oscillator, {.method = Method::kAdams, .relative_tolerance = 1e-9, .absolute_tolerance = 1e-12}, 10.0);
+}
+
 TEST(CvodeIntegratorTest, SingularNewtonMatrixIsARecoverableFailure) {
   test::Decay system(2.0);  // x' = −2x
   IntegratorStatistics statistics[2];
