@@ -23,14 +23,24 @@ SinusoidSource::SinusoidSource(std::string name, Eigen::VectorXd amplitude, doub
   CheckAllFinite(cls, get_name(), "phase", phase_);
 
   const int n = size();
+  // With one phase for all elements (the paper's disturbances) one sin serves them all:
+  // the same argument, so the same bits as one sin per element.
+  const bool one_phase = (phase_.array() == phase_[0]).all();
   // Time only, no inputs: both outputs are sources and never part of an algebraic loop.
-  // An element-wise loop, one sin or cos per element, into the preallocated output.
-  DeclareOutputPort("y", n, [this](const Context& context, Eigen::Ref<Eigen::VectorXd> y) {
+  DeclareOutputPort("y", n, [this, one_phase](const Context& context, Eigen::Ref<Eigen::VectorXd> y) {
     const double t = context.get_time();
+    if (one_phase) {
+      y = amplitude_ * std::sin(omega_ * t + phase_[0]);
+      return;
+    }
     for (Eigen::Index k = 0; k < y.size(); ++k) y[k] = amplitude_[k] * std::sin(omega_ * t + phase_[k]);
   }, PortDependencies::StateOnly());
-  DeclareOutputPort("ydot", n, [this](const Context& context, Eigen::Ref<Eigen::VectorXd> ydot) {
+  DeclareOutputPort("ydot", n, [this, one_phase](const Context& context, Eigen::Ref<Eigen::VectorXd> ydot) {
     const double t = context.get_time();
+    if (one_phase) {
+      ydot = (omega_ * amplitude_) * std::cos(omega_ * t + phase_[0]);
+      return;
+    }
     for (Eigen::Index k = 0; k < ydot.size(); ++k)
       ydot[k] = omega_ * amplitude_[k] * std::cos(omega_ * t + phase_[k]);
   }, PortDependencies::StateOnly());

@@ -54,6 +54,22 @@ TEST_F(SinusoidSourceTest, ValueIsAmplitudeTimesSine) {
   EXPECT_NEAR(ydot[2], 1.5 * std::cos(1.1), 1e-12);
 }
 
+// One phase for all elements (the paper's disturbances) takes one sin per output: the
+// values are bit for bit one sin per element.
+TEST(SinusoidSource, OnePhaseForAllElementsGivesThePerElementValues) {
+  SinusoidSource source("w", V3(1.0, -2.0, 0.5), 10.0, V3(0.3, 0.3, 0.3));
+  auto context = source.CreateDefaultContext();
+  for (double t : {0.0, 0.123, 2.5, 7.99}) {
+    context->SetTime(t);
+    const Eigen::VectorXd y = source.get_value_output_port().Eval(*context);
+    const Eigen::VectorXd ydot = source.get_derivative_output_port().Eval(*context);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(y[k], source.amplitude()[k] * std::sin(10.0 * t + 0.3)) << t;
+      EXPECT_EQ(ydot[k], 10.0 * source.amplitude()[k] * std::cos(10.0 * t + 0.3)) << t;
+    }
+  }
+}
+
 TEST_F(SinusoidSourceTest, DerivativeMatchesCentralDifferences) {
   const double h = 1e-6;
   for (double t : {0.0, 0.3, 1.7, 8.0}) {
