@@ -31,6 +31,7 @@ VectorLog MakeTimeseries(const Scenario& scenario, const VectorLog& raw) {
   manipulator::Workspace<double> ws(chain);
   const trajectories::OperationalTrajectory trajectory = MakeTrajectory(scenario);
   Eigen::VectorXd row(Columns::kSize);
+  trajectories::TrajectorySample desired;
   for (int k = 0; k < raw.num_samples(); ++k) {
     const double t = raw.time(k);
     const auto x = raw.sample(k);
@@ -49,8 +50,10 @@ VectorLog MakeTimeseries(const Scenario& scenario, const VectorLog& raw) {
     row[Columns::kSInf] = x.segment<6>(L::kS).cwiseAbs().maxCoeff();
     // End effector against the desired pose (the paper's Figs. 8–9).
     const Eigen::Isometry3d pose = manipulator::ToolPose(chain, ws, q);
-    const Eigen::Vector3d p_d = trajectory.Position(t);
-    const Eigen::Matrix3d R_d = trajectory.Rotation(t);
+    trajectory.EvaluateInto(t, trajectories::OperationalTrajectory::kPosition |
+                                   trajectories::OperationalTrajectory::kRotation, &desired);
+    const Eigen::Vector3d& p_d = desired.position;
+    const Eigen::Matrix3d& R_d = desired.rotation;
     row.segment<3>(Columns::kP) = pose.translation();
     row.segment<3>(Columns::kPd) = p_d;
     row[Columns::kPositionError] = 1e3 * (pose.translation() - p_d).norm();

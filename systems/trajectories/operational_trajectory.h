@@ -104,6 +104,14 @@ class OperationalTrajectory {
   Vector6d Acceleration(double t) const;
   Vector6d Jerk(double t) const;
 
+  /// Bits of `what` for EvaluateInto.
+  static constexpr unsigned kPosition = 1, kRotation = 2, kTwist = 4, kAcceleration = 8, kJerk = 16;
+  /// The quantities in `what` at time t into *out (the others are left as they are),
+  /// finding the segment and evaluating the time law once for all of them. Each
+  /// quantity is bit for bit what its own function (Position(), ...) returns. Throws
+  /// std::invalid_argument if t is NaN.
+  void EvaluateInto(double t, unsigned what, TrajectorySample* out) const;
+
  private:
   enum class Kind { kLine, kCircularArc, kHold };
   // A segment in the form evaluation wants, computed once at construction.
@@ -126,11 +134,6 @@ class OperationalTrajectory {
     Eigen::Vector3d local_rotation = Eigen::Vector3d::Zero();  // θ k, start frame
     Eigen::Vector3d omega_axis = Eigen::Vector3d::Zero();      // R_a θ k, base frame
   };
-  // Bits of what EvaluateInto computes.
-  static constexpr unsigned kPosition = 1, kRotation = 2, kTwist = 4, kAcceleration = 8, kJerk = 16;
-
-  void EvaluateInto(double t, unsigned what, TrajectorySample* out) const;
-
   std::vector<Segment> segments_;
   std::vector<Piece> pieces_;
   std::vector<double> end_times_;  // pieces_[i].end_time, for std::upper_bound

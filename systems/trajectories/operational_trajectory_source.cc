@@ -14,27 +14,46 @@ OperationalTrajectorySource::OperationalTrajectorySource(std::string name, Opera
   DeclareOutputPort("acceleration", 6, &OperationalTrajectorySource::CalcAcceleration,
                     PortDependencies::StateOnly());
   DeclareOutputPort("jerk", 6, &OperationalTrajectorySource::CalcJerk, PortDependencies::StateOnly());
+  cache_record_ = DeclareRecord(Cache{});
+}
+
+const TrajectorySample& OperationalTrajectorySource::Sample(const Context& context, unsigned what) const {
+  Cache& cache = context.get_mutable_record<Cache>(cache_record_);
+  const double t = context.get_time();
+  if (!(cache.have != 0 && cache.time == t)) {
+    cache.have = 0;
+    cache.time = t;
+  }
+  if ((cache.have & what) != what) {
+    using T = OperationalTrajectory;
+    // Position, rotation, twist and acceleration are all read at every time: one call.
+    const unsigned all_but_jerk = T::kPosition | T::kRotation | T::kTwist | T::kAcceleration;
+    const unsigned missing = ((what & all_but_jerk) != 0 ? all_but_jerk | what : what) & ~cache.have;
+    trajectory_.EvaluateInto(t, missing, &cache.sample);
+    cache.have |= missing;
+  }
+  return cache.sample;
 }
 
 void OperationalTrajectorySource::CalcPosition(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
-  y = trajectory_.Position(context.get_time());
+  y = Sample(context, OperationalTrajectory::kPosition).position;
 }
 
 void OperationalTrajectorySource::CalcRotation(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
   // Column-major, Eigen's default layout: y = [x_d; y_d; z_d], the tool axes.
-  Eigen::Map<Eigen::Matrix3d>(y.data()) = trajectory_.Rotation(context.get_time());
+  Eigen::Map<Eigen::Matrix3d>(y.data()) = Sample(context, OperationalTrajectory::kRotation).rotation;
 }
 
 void OperationalTrajectorySource::CalcTwist(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
-  y = trajectory_.Twist(context.get_time());
+  y = Sample(context, OperationalTrajectory::kTwist).twist;
 }
 
 void OperationalTrajectorySource::CalcAcceleration(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
-  y = trajectory_.Acceleration(context.get_time());
+  y = Sample(context, OperationalTrajectory::kAcceleration).acceleration;
 }
 
 void OperationalTrajectorySource::CalcJerk(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
-  y = trajectory_.Jerk(context.get_time());
+  y = Sample(context, OperationalTrajectory::kJerk).jerk;
 }
 
 }  // namespace rled::trajectories

@@ -19,9 +19,10 @@ namespace rled::trajectories {
 ///              └──────────────────────────────┘ ───▶ jerk           (6)  [p⃛_d; ω̈_d]
 ///                                                    (all depend on time only)
 ///
-/// No inputs and no state. Each output evaluates only its own quantity, so a diagram
-/// with the jerk-free controller of MODEL.md §3, which leaves "jerk" unconnected, never
-/// computes it; "rotation" is the only output that needs an SO(3) exponential.
+/// No inputs and no state. The first of position, rotation, twist and acceleration asked
+/// for at a new time computes all four at once (one segment search, one time law), kept
+/// per context for the others; jerk is computed only when asked, so a diagram with the
+/// jerk-free controller of MODEL.md §3, which leaves "jerk" unconnected, never computes it.
 class OperationalTrajectorySource final : public LeafSystem {
  public:
   /// Output port indices, in declaration order.
@@ -48,7 +49,18 @@ class OperationalTrajectorySource final : public LeafSystem {
   void CalcAcceleration(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
   void CalcJerk(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
 
+  // The quantities `what` (OperationalTrajectory bits) at the context's time.
+  const TrajectorySample& Sample(const Context& context, unsigned what) const;
+
+  struct Cache {
+    double time = 0.0;
+    unsigned have = 0;  // OperationalTrajectory bits computed at `time`
+    TrajectorySample sample{Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), Vector6d::Zero(), Vector6d::Zero(),
+                            Vector6d::Zero()};
+  };
+
   OperationalTrajectory trajectory_;
+  int cache_record_ = -1;
 };
 
 }  // namespace rled::trajectories

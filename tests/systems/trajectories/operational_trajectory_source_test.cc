@@ -58,6 +58,26 @@ TEST_F(OperationalTrajectorySourceTest, OutputsEqualTheMathAtFixedTimes) {
   }
 }
 
+// The outputs share one evaluation per time (kept per context): whatever port is asked
+// first, and after the time moves on and back, each equals its own function bit for bit.
+TEST_F(OperationalTrajectorySourceTest, SharedEvaluationGivesEachQuantityInAnyOrder) {
+  for (int first = 0; first < 5; ++first) {
+    for (double t : kTimes) {
+      context_->SetTime(t);
+      source_.get_output_port(first).Eval(*context_);
+      context_->SetTime(t + 0.25);  // a different time in between must not leak
+      source_.get_output_port((first + 1) % 5).Eval(*context_);
+      context_->SetTime(t);
+      EXPECT_EQ(source_.get_jerk_output_port().Eval(*context_), Eigen::VectorXd(math_.Jerk(t))) << t;
+      EXPECT_EQ(source_.get_position_output_port().Eval(*context_), Eigen::VectorXd(math_.Position(t))) << t;
+      EXPECT_EQ(source_.get_twist_output_port().Eval(*context_), Eigen::VectorXd(math_.Twist(t))) << t;
+      EXPECT_EQ(source_.get_acceleration_output_port().Eval(*context_), Eigen::VectorXd(math_.Acceleration(t))) << t;
+      const Eigen::VectorXd rotation = source_.get_rotation_output_port().Eval(*context_);
+      EXPECT_EQ(Eigen::Map<const Eigen::Matrix3d>(rotation.data()), math_.Rotation(t)) << t;
+    }
+  }
+}
+
 TEST_F(OperationalTrajectorySourceTest, RotationIsColumnMajor) {
   context_->SetTime(3.3);
   const Eigen::Matrix3d R = math_.Rotation(3.3);
