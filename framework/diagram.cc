@@ -107,7 +107,7 @@ void Diagram::EvalNodes(const Context& context, const std::vector<int>& nodes) c
 }
 
 void Diagram::DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const {
-  EvalAllOutputs(context);
+  EvalStateInputs(context);
   for (int s : with_continuous_state_) {
     const auto i = static_cast<std::size_t>(s);
     systems_[i]->DoCalcTimeDerivatives(*context.subcontexts_[i],
@@ -137,7 +137,7 @@ bool Diagram::DoHasDiscreteUpdateAt(double time) const {
 
 void Diagram::DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
   const double t = context.get_time();
-  EvalAllOutputs(context);
+  EvalStateInputs(context);
   for (int s : with_discrete_state_) {
     const auto i = static_cast<std::size_t>(s);
     if (!systems_[i]->DoHasDiscreteUpdateAt(t)) continue;

@@ -73,6 +73,9 @@ class Diagram final : public System {
   // Evaluates the given nodes of the evaluation order into the context's buffers.
   void EvalNodes(const Context& context, const std::vector<int>& nodes) const;
   void EvalAllOutputs(const Context& context) const { EvalNodes(context, all_nodes_); }
+  // What derivatives and discrete updates read: all_nodes_ without the outputs that only
+  // publish-only inputs (InputPort::read_by_publish_only) and diagram outputs need.
+  void EvalStateInputs(const Context& context) const { EvalNodes(context, state_input_nodes_); }
   void AppendGraphviz(std::string* out, const std::string& prefix) const;
 
   std::vector<std::unique_ptr<System>> systems_;
@@ -83,6 +86,7 @@ class Diagram final : public System {
   std::vector<OutputNode> exported_outputs_;
   std::vector<OutputNode> eval_order_;
   std::vector<int> all_nodes_;  // the nodes some input or diagram output reads, in order
+  std::vector<int> state_input_nodes_;  // the nodes derivatives and updates need, in order
   // For each exported output: the nodes (indices into eval_order_) it needs, in order.
   std::vector<std::vector<int>> output_nodes_;
   // feedthrough_[k][j]: diagram output j depends directly on diagram input k.

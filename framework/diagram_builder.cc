@@ -246,6 +246,29 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (consumed[static_cast<std::size_t>(order[k])]) diagram->all_nodes_.push_back(static_cast<int>(k));
   }
+  // Derivatives and updates need the sources of the inputs that are not publish-only,
+  // and (transitively, through feedthrough) what those sources read. A subsystem that
+  // is itself a diagram reads its inputs conservatively: always.
+  std::vector<bool> state_needed(static_cast<std::size_t>(num_nodes), false);
+  std::vector<int> pending;
+  for (std::size_t s = 0; s < sources_.size(); ++s) {
+    for (std::size_t i = 0; i < sources_[s].size(); ++i) {
+      const Diagram::InputSource& src = sources_[s][i];
+      if (src.kind != Diagram::InputSource::Kind::kOutput) continue;
+      if (systems_[s]->get_input_port(static_cast<int>(i)).read_by_publish_only()) continue;
+      pending.push_back(first_node[static_cast<std::size_t>(src.system)] + src.index);
+    }
+  }
+  while (!pending.empty()) {
+    const int n = pending.back();
+    pending.pop_back();
+    if (state_needed[static_cast<std::size_t>(n)]) continue;
+    state_needed[static_cast<std::size_t>(n)] = true;
+    for (int u : upstream[static_cast<std::size_t>(n)]) pending.push_back(u);
+  }
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (state_needed[static_cast<std::size_t>(order[k])]) diagram->state_input_nodes_.push_back(static_cast<int>(k));
+  }
 
   // For each exported output: the nodes it needs (transitively), in evaluation order,
   // and which diagram inputs it depends on directly.

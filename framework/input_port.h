@@ -14,13 +14,17 @@ class System;
 /// System::get_input_port() or GetInputPort(name).
 class InputPort {
  public:
-  InputPort(const System* system, int index, std::string name, int size)
-      : system_(system), index_(index), name_(std::move(name)), size_(size) {}
+  InputPort(const System* system, int index, std::string name, int size, bool read_by_publish_only = false)
+      : system_(system), index_(index), name_(std::move(name)), size_(size),
+        read_by_publish_only_(read_by_publish_only) {}
 
   const System& get_system() const { return *system_; }
   int get_index() const { return index_; }
   const std::string& get_name() const { return name_; }
   int size() const { return size_; }
+  /// Only the system's publish handlers read this input (a logger's): a diagram's
+  /// derivative and update evaluations do not compute what only such inputs need.
+  bool read_by_publish_only() const { return read_by_publish_only_; }
 
   /// The value this input sees in `context` (the context of this port's system).
   /// Throws when the input is neither connected nor fixed.
@@ -46,6 +50,7 @@ class InputPort {
   int index_;
   std::string name_;
   int size_;
+  bool read_by_publish_only_;
 };
 
 }  // namespace rled

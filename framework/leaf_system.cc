@@ -14,6 +14,10 @@ const InputPort& LeafSystem::DeclareInputPort(std::string name, int size) {
   return AddInputPort(std::move(name), size);
 }
 
+const InputPort& LeafSystem::DeclarePublishOnlyInputPort(std::string name, int size) {
+  return AddInputPort(std::move(name), size, /*read_by_publish_only=*/true);
+}
+
 const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, OutputCalc calc,
                                                 PortDependencies depends_on) {
   if (!calc) {

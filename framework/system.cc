@@ -88,7 +88,7 @@ bool System::HasOutputPort(const std::string& name) const {
   return false;
 }
 
-const InputPort& System::AddInputPort(std::string name, int size) {
+const InputPort& System::AddInputPort(std::string name, int size, bool read_by_publish_only) {
   if (size < 1) {
     throw std::invalid_argument("DeclareInputPort: input '" + name + "' of '" + name_ + "' has size " +
                                 std::to_string(size) + "; sizes are at least 1");
@@ -96,7 +96,8 @@ const InputPort& System::AddInputPort(std::string name, int size) {
   if (HasInputPort(name)) {
     throw std::invalid_argument("DeclareInputPort: '" + name_ + "' already has an input named '" + name + "'");
   }
-  input_ports_.push_back(std::make_unique<InputPort>(this, num_input_ports(), std::move(name), size));
+  input_ports_.push_back(
+      std::make_unique<InputPort>(this, num_input_ports(), std::move(name), size, read_by_publish_only));
   return *input_ports_.back();
 }
 

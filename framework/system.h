@@ -112,7 +112,7 @@ class System {
  protected:
   explicit System(std::string name);
 
-  const InputPort& AddInputPort(std::string name, int size);
+  const InputPort& AddInputPort(std::string name, int size, bool read_by_publish_only = false);
   const OutputPort& AddOutputPort(std::string name, int size);
   void set_num_continuous_states(int n) { num_continuous_states_ = n; }
   void set_num_discrete_states(int n) { num_discrete_states_ = n; }

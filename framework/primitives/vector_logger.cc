@@ -36,7 +36,7 @@ VectorLogger::VectorLogger(std::string name, int size, double period, std::vecto
   CheckFinite("VectorLogger", get_name(), "period", period);
   if (period < 0)
     ThrowInvalidArgument("VectorLogger", get_name(), "period = " + FormatNumber(period) + " must be >= 0");
-  u_ = &DeclareInputPort("u", size);
+  u_ = &DeclarePublishOnlyInputPort("u", size);  // read only by Log()
   record_ = DeclareRecord(InitialLog(get_name(), size, std::move(column_names)));
   if (period > 0) {
     DeclarePeriodicPublish(period, 0.0, &VectorLogger::Log);

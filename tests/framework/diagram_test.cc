@@ -150,6 +150,40 @@ TEST(DiagramTest, UnreadOutputsAreNotComputedForDerivatives) {
   EXPECT_EQ(unread_calls, 1);
 }
 
+// Reads its input only when it publishes (as a logger does).
+class PublishOnlyReader final : public LeafSystem {
+ public:
+  explicit PublishOnlyReader(double* seen) : LeafSystem("reader") {
+    DeclarePublishOnlyInputPort("u", 1);
+    DeclarePerStepPublish([this, seen](const Context& c) { *seen = get_input_port(0).Eval(c)[0]; });
+  }
+};
+
+// What only a publish-only input reads is computed for publishing, not for derivatives.
+TEST(DiagramTest, OutputsReadOnlyByPublishOnlyInputsAreNotComputedForDerivatives) {
+  int logged_calls = 0, integrated_calls = 0;
+  double seen = 0.0;
+  DiagramBuilder builder("logged");
+  auto* logged = builder.AddSystem<CountingSource>(&logged_calls, "logged");
+  auto* integrated = builder.AddSystem<CountingSource>(&integrated_calls, "integrated");
+  auto* reader = builder.AddSystem<PublishOnlyReader>(&seen);
+  auto* integrator = builder.AddSystem<TestIntegrator>("integrator", 1, 0.0);
+  builder.Connect(*logged, *reader);
+  builder.Connect(*integrated, *integrator);
+  auto diagram = builder.Build();
+  EXPECT_TRUE(reader->get_input_port(0).read_by_publish_only());
+  EXPECT_FALSE(integrator->get_input_port(0).read_by_publish_only());
+  auto context = diagram->CreateDefaultContext();
+  Eigen::VectorXd xdot(1);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[0], 1.0);
+  EXPECT_EQ(integrated_calls, 1);
+  EXPECT_EQ(logged_calls, 0);
+  diagram->Publish(*context, /*per_step=*/true);
+  EXPECT_EQ(logged_calls, 1);
+  EXPECT_EQ(seen, 1.0);
+}
+
 TEST(DiagramTest, ForeignContextIsRejectedNamingBothSystems) {
   auto a = MakeChain("a");
   auto b = MakeChain("b");
