@@ -162,10 +162,20 @@ bool Diagram::DoPublishReadsInputsAt(double time, bool per_step) const {
 
 void Diagram::DoPublish(const Context& context, bool per_step) const {
   const double t = context.get_time();
-  if (!DoHasPublishAt(t, per_step)) return;
+  // One scan for whether anything is due and whether a due handler reads inputs.
+  bool due = false, reads_inputs = false;
+  for (const auto& system : systems_) {
+    if (!system->DoHasPublishAt(t, per_step)) continue;
+    due = true;
+    if (system->DoPublishReadsInputsAt(t, per_step)) {
+      reads_inputs = true;
+      break;
+    }
+  }
+  if (!due) return;
   // The blocks' inputs are the outputs of others: evaluate them, unless every handler
   // due reads state only (e.g. a per-step divergence check after every step).
-  if (DoPublishReadsInputsAt(t, per_step)) EvalAllOutputs(context);
+  if (reads_inputs) EvalAllOutputs(context);
   for (std::size_t s = 0; s < systems_.size(); ++s) {
     if (systems_[s]->DoHasPublishAt(t, per_step)) systems_[s]->DoPublish(*context.subcontexts_[s], per_step);
   }
