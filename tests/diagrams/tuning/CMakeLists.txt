@@ -13,6 +13,8 @@ if(TARGET rled::tuning_mpi)
   add_test(NAME tuning_mpi.two_ranks_equal_threaded
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:tuning_mpi_test>)
   set_tests_properties(tuning_mpi.two_ranks_equal_threaded PROPERTIES
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    # ASAN_OPTIONS (read by the asan preset's build only): OpenMPI's plugins keep their
+    # state until exit, which LeakSanitizer reports as leaks of OpenMPI's, not rled's.
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
     TIMEOUT 300 LABELS mpi)
 endif()

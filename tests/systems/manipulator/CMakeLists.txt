@@ -28,3 +28,10 @@ rled_add_test(manipulator_allocation_test
 # Orocos KDL is a test-only dependency (BUILD-NOTES.md): no imported target.
 rled_add_manipulator_test(kdl_comparison_test ${orocos_kdl_LIBRARIES})
 target_include_directories(kdl_comparison_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+# Debian's liborocos-kdl is built without AddressSanitizer, so Eigen inside it takes
+# glibc's malloc as 16-byte aligned and frees with std::free. Under ASan Eigen stops
+# assuming that (__SANITIZE_ADDRESS__) and frees with its own offset scheme, so KDL
+# objects built in the library and destroyed by inline destructors here (e.g.
+# ChainFdSolver_RNE) are freed the wrong way. ASan's malloc is 16-byte aligned too:
+# keep Eigen's assumption, as the library does (no effect outside ASan builds).
+target_compile_definitions(kdl_comparison_test PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
