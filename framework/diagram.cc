@@ -153,29 +153,30 @@ bool Diagram::DoHasPublishAt(double time, bool per_step) const {
   return false;
 }
 
-bool Diagram::DoPublishReadsInputsAt(double time, bool per_step) const {
+Diagram::PublishScan Diagram::ScanPublish(double time, bool per_step) const {
+  PublishScan scan;
   for (const auto& system : systems_) {
-    if (system->DoHasPublishAt(time, per_step) && system->DoPublishReadsInputsAt(time, per_step)) return true;
+    if (!system->DoHasPublishAt(time, per_step)) continue;
+    scan.due = true;
+    if (system->DoPublishReadsInputsAt(time, per_step)) {
+      scan.reads_inputs = true;
+      break;
+    }
   }
-  return false;
+  return scan;
+}
+
+bool Diagram::DoPublishReadsInputsAt(double time, bool per_step) const {
+  return ScanPublish(time, per_step).reads_inputs;
 }
 
 void Diagram::DoPublish(const Context& context, bool per_step) const {
   const double t = context.get_time();
-  // One scan for whether anything is due and whether a due handler reads inputs.
-  bool due = false, reads_inputs = false;
-  for (const auto& system : systems_) {
-    if (!system->DoHasPublishAt(t, per_step)) continue;
-    due = true;
-    if (system->DoPublishReadsInputsAt(t, per_step)) {
-      reads_inputs = true;
-      break;
-    }
-  }
-  if (!due) return;
+  const PublishScan scan = ScanPublish(t, per_step);
+  if (!scan.due) return;
   // The blocks' inputs are the outputs of others: evaluate them, unless every handler
   // due reads state only (e.g. a per-step divergence check after every step).
-  if (reads_inputs) EvalAllOutputs(context);
+  if (scan.reads_inputs) EvalAllOutputs(context);
   for (std::size_t s = 0; s < systems_.size(); ++s) {
     if (systems_[s]->DoHasPublishAt(t, per_step)) systems_[s]->DoPublish(*context.subcontexts_[s], per_step);
   }

@@ -69,6 +69,12 @@ class Diagram final : public System {
   void DoPublish(const Context& context, bool per_step) const override;
   bool DoHasPublishAt(double time, bool per_step) const override;
   bool DoPublishReadsInputsAt(double time, bool per_step) const override;
+  // One pass over the subsystems: is a publish handler due, and does a due one read inputs?
+  struct PublishScan {
+    bool due = false;
+    bool reads_inputs = false;
+  };
+  PublishScan ScanPublish(double time, bool per_step) const;
 
   // Evaluates the given nodes of the evaluation order into the context's buffers.
   void EvalNodes(const Context& context, const std::vector<int>& nodes) const;

@@ -232,12 +232,18 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   // or without feedthrough: derivatives and updates read inputs too) or a diagram
   // output. An unconnected output (e.g. a trajectory's jerk beside a jerk-free
   // controller) costs nothing; calling its port directly still computes it.
+  // Derivatives and updates need the sources of the inputs that are not publish-only,
+  // and (transitively, through feedthrough) what those sources read. A subsystem that
+  // is itself a diagram reads its inputs conservatively: always.
   std::vector<bool> consumed(static_cast<std::size_t>(num_nodes), false);
-  for (const auto& inputs : sources_) {
-    for (const Diagram::InputSource& src : inputs) {
-      if (src.kind == Diagram::InputSource::Kind::kOutput) {
-        consumed[static_cast<std::size_t>(first_node[static_cast<std::size_t>(src.system)] + src.index)] = true;
-      }
+  std::vector<int> pending;  // sources of inputs that derivatives and updates may read
+  for (std::size_t s = 0; s < sources_.size(); ++s) {
+    for (std::size_t i = 0; i < sources_[s].size(); ++i) {
+      const Diagram::InputSource& src = sources_[s][i];
+      if (src.kind != Diagram::InputSource::Kind::kOutput) continue;
+      const int node = first_node[static_cast<std::size_t>(src.system)] + src.index;
+      consumed[static_cast<std::size_t>(node)] = true;
+      if (!systems_[s]->get_input_port(static_cast<int>(i)).read_by_publish_only()) pending.push_back(node);
     }
   }
   for (const auto& [s, p] : exported_outputs_) {
@@ -246,19 +252,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (consumed[static_cast<std::size_t>(order[k])]) diagram->all_nodes_.push_back(static_cast<int>(k));
   }
-  // Derivatives and updates need the sources of the inputs that are not publish-only,
-  // and (transitively, through feedthrough) what those sources read. A subsystem that
-  // is itself a diagram reads its inputs conservatively: always.
   std::vector<bool> state_needed(static_cast<std::size_t>(num_nodes), false);
-  std::vector<int> pending;
-  for (std::size_t s = 0; s < sources_.size(); ++s) {
-    for (std::size_t i = 0; i < sources_[s].size(); ++i) {
-      const Diagram::InputSource& src = sources_[s][i];
-      if (src.kind != Diagram::InputSource::Kind::kOutput) continue;
-      if (systems_[s]->get_input_port(static_cast<int>(i)).read_by_publish_only()) continue;
-      pending.push_back(first_node[static_cast<std::size_t>(src.system)] + src.index);
-    }
-  }
   while (!pending.empty()) {
     const int n = pending.back();
     pending.pop_back();

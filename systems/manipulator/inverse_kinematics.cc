@@ -175,28 +175,27 @@ GeometricInverseKinematics::GeometricInverseKinematics(const std::vector<DhParam
 }
 
 IkResult GeometricInverseKinematics::Solve(const Eigen::Isometry3d& tool_pose) const {
-  return SolveImpl(tool_pose, nullptr, 0);
+  return SolveImpl(tool_pose, nullptr, nullptr);
 }
 
 IkResult GeometricInverseKinematics::Solve(const Eigen::Isometry3d& tool_pose, const Vector6d& hint) const {
   if (!hint.allFinite()) throw std::invalid_argument("GeometricInverseKinematics::Solve: the hint is not finite");
-  return SolveImpl(tool_pose, &hint, 0);
+  return SolveImpl(tool_pose, &hint, nullptr);
 }
 
 IkResult GeometricInverseKinematics::SolveOne(const Eigen::Isometry3d& tool_pose, int number) const {
-  BranchOfSolution(number);  // throws std::out_of_range outside 1..8
-  return SolveImpl(tool_pose, nullptr, number);
+  const IkBranch branch = BranchOfSolution(number);  // throws std::out_of_range outside 1..8
+  return SolveImpl(tool_pose, nullptr, &branch);
 }
 
 IkResult GeometricInverseKinematics::SolveImpl(const Eigen::Isometry3d& tool_pose, const Vector6d* hint,
-                                               int only) const {
-  // The branch indices (0 for +, 1 for −) of the one solution asked for, or −1: all.
+                                               const IkBranch* only) const {
+  // The loop indices (0 for the + branch, 1 for −) of the one solution asked for, or −1: all.
   int only_shoulder = -1, only_elbow = -1, only_wrist = -1;
-  if (only != 0) {
-    const IkBranch branch = BranchOfSolution(only);
-    only_shoulder = branch.shoulder > 0 ? 0 : 1;
-    only_elbow = branch.elbow > 0 ? 0 : 1;
-    only_wrist = branch.wrist > 0 ? 0 : 1;
+  if (only != nullptr) {
+    only_shoulder = only->shoulder > 0 ? 0 : 1;
+    only_elbow = only->elbow > 0 ? 0 : 1;
+    only_wrist = only->wrist > 0 ? 0 : 1;
   }
   if (!tool_pose.matrix().allFinite()) {
     throw std::invalid_argument("GeometricInverseKinematics::Solve: the tool pose is not finite");

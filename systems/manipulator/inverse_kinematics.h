@@ -105,8 +105,8 @@ class GeometricInverseKinematics {
   const GeometricIkOptions& options() const { return options_; }
 
  private:
-  // only: 0 for every solution, else the one solution number to compute.
-  IkResult SolveImpl(const Eigen::Isometry3d& tool_pose, const Vector6d* hint, int only) const;
+  // only: nullptr for every solution, else the branch of the one solution to compute.
+  IkResult SolveImpl(const Eigen::Isometry3d& tool_pose, const Vector6d* hint, const IkBranch* only) const;
 
   double d1_, a1_, a2_, a3_, d4_, d6_;
   std::array<double, 6> offsets_;

@@ -20,7 +20,7 @@ OperationalTrajectorySource::OperationalTrajectorySource(std::string name, Opera
 const TrajectorySample& OperationalTrajectorySource::Sample(const Context& context, unsigned what) const {
   Cache& cache = context.get_mutable_record<Cache>(cache_record_);
   const double t = context.get_time();
-  if (!(cache.have != 0 && cache.time == t)) {
+  if (cache.time != t) {  // a new time (NaN included: EvaluateInto then names it)
     cache.have = 0;
     cache.time = t;
   }

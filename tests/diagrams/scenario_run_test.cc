@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include <gmock/gmock.h>
@@ -21,6 +22,28 @@ int Column(const VectorLog& log, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) throw std::out_of_range("no column " + name);
   return static_cast<int>(it - names.begin());
+}
+
+// The same scenario integrated at rtol 1e-9, atol 1e-12.
+Scenario Tightened(Scenario s) {
+  s.integrator_settings.relative_tolerance = 1e-9;
+  s.integrator_settings.absolute_tolerance = 1e-12;
+  return s;
+}
+
+// The largest |q_j| difference between two runs; they must log the same times.
+double MaxJointAngleDifference(const VectorLog& a, const VectorLog& b) {
+  EXPECT_EQ(a.num_samples(), b.num_samples());
+  const int q = Column(a, "q_1");
+  double max_dq = 0.0;
+  for (int k = 0; k < std::min(a.num_samples(), b.num_samples()); ++k) {
+    if (a.time(k) != b.time(k)) {
+      ADD_FAILURE() << "sample " << k << " is at t = " << a.time(k) << " in one run, " << b.time(k) << " in the other";
+      return std::numeric_limits<double>::infinity();
+    }
+    max_dq = std::max(max_dq, (a.data().col(k).segment<6>(q) - b.data().col(k).segment<6>(q)).cwiseAbs().maxCoeff());
+  }
+  return max_dq;
 }
 
 void PrintSummary(const ScenarioSummary& s) {
@@ -157,22 +180,11 @@ TEST(ScenarioRunTest, TightToleranceRunAgreesWithTheDefaultOne) {
   Scenario loose = PaperScenario();
   loose.duration_s = kAgreementWindow;
   loose.steady_from_s = 0.5 * kAgreementWindow;
-  Scenario tight = loose;
-  tight.integrator_settings.relative_tolerance = 1e-9;
-  tight.integrator_settings.absolute_tolerance = 1e-12;
   const ScenarioResult a = RunScenario(loose);
-  const ScenarioResult b = RunScenario(tight);
+  const ScenarioResult b = RunScenario(Tightened(loose));
   PrintSummary(a.summary);
   PrintSummary(b.summary);
-  const VectorLog& la = a.timeseries;
-  const VectorLog& lb = b.timeseries;
-  ASSERT_EQ(la.num_samples(), lb.num_samples());
-  double max_dq = 0.0;
-  const int q = Column(la, "q_1");
-  for (int k = 0; k < la.num_samples(); ++k) {
-    ASSERT_EQ(la.time(k), lb.time(k));
-    max_dq = std::max(max_dq, (la.data().col(k).segment<6>(q) - lb.data().col(k).segment<6>(q)).cwiseAbs().maxCoeff());
-  }
+  const double max_dq = MaxJointAngleDifference(a.timeseries, b.timeseries);
   const double dbeta = std::abs(a.summary.beta_hat_final - b.summary.beta_hat_final);
   std::printf("max |q_a - q_b| = %.3g rad, |beta_a - beta_b| = %.3g (%.3g relative)\n", max_dq, dbeta,
               dbeta / b.summary.beta_hat_final);
@@ -193,20 +205,10 @@ TEST(ScenarioRunTest, GainsNeedingAStepToShrinkAMillionfoldRunAndAgreeWithATight
   s.controller.gamma = 6228.869324151417;
   s.duration_s = 0.8;
   s.steady_from_s = 0.7;
-  Scenario tight = s;
-  tight.integrator_settings.relative_tolerance = 1e-9;
-  tight.integrator_settings.absolute_tolerance = 1e-12;
   const ScenarioResult a = RunScenario(s);
-  const ScenarioResult b = RunScenario(tight);
+  const ScenarioResult b = RunScenario(Tightened(s));
   PrintSummary(a.summary);
-  const VectorLog& la = a.timeseries;
-  const VectorLog& lb = b.timeseries;
-  ASSERT_EQ(la.num_samples(), lb.num_samples());
-  const int q = Column(la, "q_1");
-  double max_dq = 0.0;
-  for (int k = 0; k < la.num_samples(); ++k) {
-    max_dq = std::max(max_dq, (la.data().col(k).segment<6>(q) - lb.data().col(k).segment<6>(q)).cwiseAbs().maxCoeff());
-  }
+  const double max_dq = MaxJointAngleDifference(a.timeseries, b.timeseries);
   std::printf("max |q - q_tight| = %.3g rad\n", max_dq);
   EXPECT_LT(max_dq, 1e-5);  // a tenth of the tracking bound Φ/λ²
 }
