@@ -239,6 +239,12 @@ TEST(ScenarioYamlTest, CvodeOrderAndErrorTestFailuresAreReadAndChecked) {
               ThrowsMessage<std::invalid_argument>(
                   MatchesRegex("ord.yaml: scenario: integrator.max_order: must be in 0..5 for cvode-bdf \\(0: 5\\), "
                                "got 9")));
+  EXPECT_THAT([] { ParseScenarioYaml("integrator:\n  max_order: -1\n", "neg.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("neg.yaml:2: integrator.max_order: must be in 0..12 .*, got -1")));
+  EXPECT_THAT([] { ParseScenarioYaml("integrator:\n  nonlinear_convergence_coefficient: .nan\n", "nan.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("nan.yaml:2: integrator.nonlinear_convergence_coefficient: must be in \\[0, 1\\].*, got .nan")));
   EXPECT_NO_THROW(ParseScenarioYaml("integrator:\n  name: cvode-adams\n  max_order: 9\n", "adams.yaml"));
 }
 

@@ -126,8 +126,11 @@ TEST_F(GeometricIkTest, SolveOneGivesExactlySolvesSolution) {
       EXPECT_EQ(one.reach[1].distance, all.reach[1].distance);
     }
   }
-  EXPECT_THROW(ik_.SolveOne(Fk(Vector6d::Zero()), 0), std::out_of_range);
-  EXPECT_THROW(ik_.SolveOne(Fk(Vector6d::Zero()), 9), std::out_of_range);
+  const Eigen::Isometry3d pose = Fk(Vector6d::Zero());
+  EXPECT_THAT([&] { ik_.SolveOne(pose, 0); },
+              ::testing::ThrowsMessage<std::out_of_range>(HasSubstr("solution number 0 is not in 1..8")));
+  EXPECT_THAT([&] { ik_.SolveOne(pose, 9); },
+              ::testing::ThrowsMessage<std::out_of_range>(HasSubstr("solution number 9 is not in 1..8")));
 }
 
 // With q5 = 0 only the elbow branch that has it is singular: SolveOne reports the
