@@ -15,6 +15,7 @@ rled_add_library(diagrams
     scenario.cc
     scenario_yaml.cc
     reference_diagram.cc
+    desired_motion_table.cc
     scenario_run.cc
   PUBLIC_LIBS ${RLED_DIAGRAMS_LIBS}
   PRIVATE_LIBS yaml-cpp)

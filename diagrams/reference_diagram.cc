@@ -103,7 +103,8 @@ manipulator::Vector6d InitialJointAngles(const Scenario& scenario) {
 }
 
 DesiredMotionBlocks AddDesiredMotion(DiagramBuilder& builder, const Scenario& scenario,
-                                     const manipulator::Chain& chain, const manipulator::Vector6d& initial_q) {
+                                     const manipulator::Chain& chain, const manipulator::Vector6d& initial_q,
+                                     std::shared_ptr<const manipulator::JointSpaceReferenceTable> precomputed) {
   const bool with_jerk = scenario.controller.use_reference_jerk;
   // Desired motion in operational space, then in joint space (MODEL.md §1, §4).
   auto* trajectory = builder.AddSystem<trajectories::OperationalTrajectorySource>("trajectory",
@@ -113,6 +114,7 @@ DesiredMotionBlocks AddDesiredMotion(DiagramBuilder& builder, const Scenario& sc
   ik_options.with_jerk = with_jerk;
   ik_options.unwrap_period = scenario.ik_unwrap_period_s;
   ik_options.initial_reference = initial_q;
+  ik_options.precomputed = std::move(precomputed);
   auto* ik = builder.AddSystem<manipulator::JointSpaceReference>(
       "inverse_kinematics", chain, manipulator::paper_arm::MakeInverseKinematics(), ik_options);
   builder.Connect(trajectory->get_position_output_port(), ik->GetInputPort("position"));
@@ -123,14 +125,15 @@ DesiredMotionBlocks AddDesiredMotion(DiagramBuilder& builder, const Scenario& sc
   return {trajectory, ik};
 }
 
-ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario) {
+ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario,
+                                       std::shared_ptr<const manipulator::JointSpaceReferenceTable> precomputed) {
   ValidateScenario(scenario);
   ReferenceDiagram out;
   const manipulator::Chain chain = MakeRobot(scenario);
   out.initial_q = InitialJointAngles(scenario);
 
   DiagramBuilder builder("rled");
-  const DesiredMotionBlocks desired = AddDesiredMotion(builder, scenario, chain, out.initial_q);
+  const DesiredMotionBlocks desired = AddDesiredMotion(builder, scenario, chain, out.initial_q, std::move(precomputed));
   auto* const trajectory = desired.trajectory;
   auto* const ik = desired.inverse_kinematics;
 

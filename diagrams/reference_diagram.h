@@ -73,12 +73,17 @@ struct DesiredMotionBlocks {
 
 /// Adds the scenario's trajectory source ("trajectory") and the IK block
 /// ("inverse_kinematics": solution `ik_solution`, unwrap period, the reference jerk when
-/// the controller uses it, branch reference `initial_q`) wired to it, to `builder`: the
-/// part of the reference diagram a diagram of one's own around the controller reuses.
+/// the controller uses it, branch reference `initial_q`, and the evaluations
+/// `precomputed`, if any: RecordDesiredMotion) wired to it, to `builder`: the part of the
+/// reference diagram a diagram of one's own around the controller reuses.
 DesiredMotionBlocks AddDesiredMotion(DiagramBuilder& builder, const Scenario& scenario,
-                                     const manipulator::Chain& chain, const manipulator::Vector6d& initial_q);
+                                     const manipulator::Chain& chain, const manipulator::Vector6d& initial_q,
+                                     std::shared_ptr<const manipulator::JointSpaceReferenceTable> precomputed = nullptr);
 
-/// Builds the diagram of `scenario` (validated first; std::invalid_argument on a bad one).
-ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario);
+/// Builds the diagram of `scenario` (validated first; std::invalid_argument on a bad one);
+/// its IK block looks up `precomputed` (RecordDesiredMotion of a scenario with the same
+/// desired motion) before computing.
+ReferenceDiagram BuildReferenceDiagram(
+    const Scenario& scenario, std::shared_ptr<const manipulator::JointSpaceReferenceTable> precomputed = nullptr);
 
 }  // namespace rled::diagrams

@@ -158,7 +158,7 @@ ScenarioSummary Summarize(const Scenario& scenario, const VectorLog& log) {
 }
 
 ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) {
-  ReferenceDiagram built = BuildReferenceDiagram(scenario);
+  ReferenceDiagram built = BuildReferenceDiagram(scenario, options.desired_motion);
   const Diagram& diagram = *built.diagram;
   Simulator simulator(diagram);
   simulator.SetIntegrator(MakeIntegrator(scenario.integrator, scenario.integrator_settings));

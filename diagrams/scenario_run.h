@@ -13,6 +13,7 @@
 #include "rled/framework/error.h"
 #include "rled/framework/primitives/vector_log.h"
 #include "rled/framework/simulator.h"
+#include "rled/systems/manipulator_blocks/joint_space_reference_table.h"
 
 namespace rled::diagrams {
 
@@ -20,6 +21,11 @@ struct RunOptions {
   /// Called with the simulated time every `progress_interval_s` of simulated time.
   std::function<void(double t, double duration)> progress;
   double progress_interval_s = 0.05;
+  /// The desired motion at the log times, recorded once by RecordDesiredMotion for a
+  /// scenario with the same trajectory, IK and log period, and shared read-only by many
+  /// runs (the tuner's): the run's results are the same bit for bit, its reference costs
+  /// about a quarter as much. nullptr: computed in the run.
+  std::shared_ptr<const manipulator::JointSpaceReferenceTable> desired_motion;
 };
 
 /// The summary metrics (summary.json). Times in s; NaN where undefined (e.g. no reaching).

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rled/diagrams/desired_motion_table.h"
 #include "rled/diagrams/scenario_run.h"
 
 namespace rled::tuning {
@@ -27,6 +28,13 @@ Evaluator::Evaluator(diagrams::Scenario scenario, TuningSpec spec)
       ApplyPlant(scenario_, plant);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("tuning.robust.plants[" + std::to_string(i) + "] ('" + plant.name + "'): " + e.what());
+    }
+  }
+  if (scenario_.log_period_s > 0) {
+    try {
+      desired_motion_ = diagrams::RecordDesiredMotion(scenario_);
+    } catch (const SimulationError&) {
+      desired_motion_ = nullptr;
     }
   }
 }
@@ -56,7 +64,9 @@ EvaluationResult Evaluator::Evaluate(const std::vector<double>& parameters) cons
     for (const PlantVariant& plant : plants) {
       plant_name = plant.name;
       const diagrams::Scenario s = ApplyPlant(candidate, plant);
-      const diagrams::ScenarioResult result = diagrams::RunScenario(s);
+      diagrams::RunOptions run_options;
+      if (desired_motion_ && diagrams::SameDesiredMotion(s, scenario_)) run_options.desired_motion = desired_motion_;
+      const diagrams::ScenarioResult result = diagrams::RunScenario(s, run_options);
       values.push_back(ComputeCost(spec_, s, result));
       if (!std::isfinite(values.back().cost)) throw std::runtime_error("the cost is not finite");
     }

@@ -4,4 +4,5 @@ rled_add_library(manipulator_blocks
   SOURCES
     arm_dynamics.cc
     joint_space_reference.cc
+    joint_space_reference_table.cc
   PUBLIC_LIBS rled::framework rled::manipulator)

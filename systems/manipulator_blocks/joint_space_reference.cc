@@ -14,13 +14,16 @@ namespace rled::manipulator {
 
 // What one evaluation computed, and for which (t, inputs, discrete state).
 struct JointSpaceReference::Cache {
-  static constexpr int kKeySize = 1 + 3 + 9 + 6 + 6 + 6 + 7;
+  using Key = JointSpaceReferenceTable::Key;
   explicit Cache(const Chain& chain) : ws(chain) {}
   bool valid = false;
-  Eigen::Matrix<double, kKeySize, 1> key = Eigen::Matrix<double, kKeySize, 1>::Zero();
+  Key key = Key::Zero();
   Workspace<double> ws;
   Vector6d q = Vector6d::Zero();
   JointSpaceMotion motion;
+  JointSpaceReferenceTable* recording = nullptr;  ///< RecordInto's table
+  bool precomputed_checked = false;               ///< the first precomputed entry was verified
+  long precomputed_hits = 0;
 };
 
 JointSpaceReference::JointSpaceReference(std::string name, Chain chain, GeometricInverseKinematics ik,
@@ -74,7 +77,7 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
   const Eigen::VectorXd& twist = get_input_port(kTwistInput).Eval(context);
   const Eigen::VectorXd& acceleration = get_input_port(kAccelerationInput).Eval(context);
   const auto reference = context.get_discrete_state();
-  Eigen::Matrix<double, Cache::kKeySize, 1> key;
+  Cache::Key key;
   key[0] = context.get_time();
   key.segment<3>(1) = position;
   key.segment<9>(4) = rotation;
@@ -88,6 +91,16 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
   key.segment<7>(31) = reference;
   if (cache.valid && key == cache.key) return cache;
   cache.valid = false;
+  const JointSpaceReferenceTable::Entry* precomputed =
+      options_.precomputed ? options_.precomputed->Find(key) : nullptr;
+  if (precomputed != nullptr && cache.precomputed_checked) {
+    cache.q = precomputed->q;
+    cache.motion = precomputed->motion;
+    cache.key = key;
+    cache.valid = true;
+    ++cache.precomputed_hits;
+    return cache;
+  }
 
   // q_d: the tracked geometric IK solution (MODEL.md §1), each joint on the 2π branch
   // nearest the reference.
@@ -124,9 +137,33 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
           << options_.conversion.max_condition_number << "): " << e.what();
     Fail(context, cause.str());
   }
+  if (precomputed != nullptr) {
+    // The first entry found is checked against the block's own evaluation: the key does
+    // not cover the chain, the IK or the options the table was recorded with.
+    const bool same = precomputed->q == cache.q && precomputed->motion.velocity == cache.motion.velocity &&
+                      precomputed->motion.acceleration == cache.motion.acceleration &&
+                      precomputed->motion.jerk == cache.motion.jerk;
+    if (!same) {
+      Fail(context, "the precomputed desired motion (options().precomputed) differs from this block's own evaluation"
+                    " at this time: it was recorded for another chain, IK or options");
+    }
+    cache.precomputed_checked = true;
+  }
+  if (cache.recording != nullptr) cache.recording->Record(key, cache.q, cache.motion);
   cache.key = key;
   cache.valid = true;
   return cache;
+}
+
+void JointSpaceReference::RecordInto(Context* context, JointSpaceReferenceTable* table) const {
+  if (context == nullptr) throw std::invalid_argument("JointSpaceReference '" + get_name() + "': RecordInto: context is null");
+  ValidateContext(*context);
+  context->get_mutable_record<Cache>(cache_record_).recording = table;
+}
+
+long JointSpaceReference::num_precomputed_hits(const Context& context) const {
+  ValidateContext(context);
+  return context.get_mutable_record<Cache>(cache_record_).precomputed_hits;
 }
 
 void JointSpaceReference::CalcQ(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "rled/systems/manipulator/inverse_kinematics.h"
 #include "rled/systems/manipulator/operational_space.h"
 #include "rled/systems/manipulator/types.h"
+#include "rled/systems/manipulator_blocks/joint_space_reference_table.h"
 
 namespace rled::manipulator {
 
@@ -31,6 +33,12 @@ struct JointSpaceReferenceOptions {
   std::optional<Vector6d> initial_reference;
   /// The condition number of J above which the conversion fails (MODEL.md §1 inverts J).
   OperationalToJointOptions conversion;
+  /// Evaluations recorded by a block with the same chain, IK and options (RecordInto),
+  /// looked up before computing: an entry is used only when the whole key matches (time,
+  /// inputs, unwrap reference), so the outputs are the same bit for bit with or without
+  /// it. The first entry a context finds is recomputed and compared once, and a mismatch
+  /// (a table recorded for another arm or other options) is an error naming the block.
+  std::shared_ptr<const JointSpaceReferenceTable> precomputed;
 };
 
 /// The desired joint motion from the desired tool motion (MODEL.md §1): the paper's
@@ -63,7 +71,9 @@ struct JointSpaceReferenceOptions {
 /// the base axis), the wrist is singular, or J is too ill-conditioned (its condition number).
 ///
 /// The results for one (t, inputs, q_ref) are kept in a per-context record, so the four
-/// outputs cost one IK and one conversion; nothing is allocated per evaluation.
+/// outputs cost one IK and one conversion; nothing is allocated per evaluation. Runs that
+/// track the same desired motion can share a JointSpaceReferenceTable of the evaluations
+/// at the log times (options().precomputed; filled with RecordInto).
 class JointSpaceReference final : public LeafSystem {
  public:
   /// `chain` (6 joints) and `ik` describe the same arm (e.g. paper_arm::MakeChain() and
@@ -73,6 +83,13 @@ class JointSpaceReference final : public LeafSystem {
 
   const JointSpaceReferenceOptions& options() const { return options_; }
   const Chain& chain() const { return chain_; }
+
+  /// From now on, every evaluation this block computes in `context` (its own context) at
+  /// a time on `table`'s grid is also stored in `table`, which must outlive the context's
+  /// use (nullptr stops). The context's evaluations stay what they were.
+  void RecordInto(Context* context, JointSpaceReferenceTable* table) const;
+  /// How many evaluations in `context` (this block's) were taken from options().precomputed.
+  long num_precomputed_hits(const Context& context) const;
 
   static constexpr int kPositionInput = 0, kRotationInput = 1, kTwistInput = 2, kAccelerationInput = 3,
                        kJerkInput = 4;
