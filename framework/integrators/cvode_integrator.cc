@@ -260,9 +260,53 @@ void RledScale(sunrealtype c, N_Vector x, N_Vector z) {
   Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(z), n) = c * Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(x), n);
 }
 
+// The weighted root-mean-square norm, √(Σ (x_i w_i)² / n), of CVODE's error and
+// convergence tests (N_VWrmsNorm_Serial and N_VWSqrSumLocal_Serial): the same sum in the
+// same order (sequential, so the same bits), compiled with optimisation (the Debian
+// build spills every operand to the stack: ~430 instructions a call for n = 19, 2 % of
+// a paper run).
+sunrealtype RledWSqrSumLocal(N_Vector x, N_Vector w) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype* xd = NV_DATA_S(x);
+  const sunrealtype* wd = NV_DATA_S(w);
+  sunrealtype sum = 0.0;
+  for (sunindextype i = 0; i < n; ++i) {
+    const sunrealtype product = xd[i] * wd[i];
+    sum += product * product;
+  }
+  return sum;
+}
+sunrealtype RledWrmsNorm(N_Vector x, N_Vector w) {
+  const sunrealtype mean = RledWSqrSumLocal(x, w) / static_cast<sunrealtype>(NV_LENGTH_S(x));
+  return mean <= 0.0 ? 0.0 : std::sqrt(mean);  // SUNRsqrt
+}
+// The elementwise operations of CVODE's error weights, w = 1 / (rtol |y| + atol):
+// N_VConst, N_VAbs, N_VInv, N_VAddConst, one operation per element as in SUNDIALS.
+void RledConst(sunrealtype c, N_Vector z) {
+  Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(z), NV_LENGTH_S(z)).setConstant(c);
+}
+void RledAbs(N_Vector x, N_Vector z) {
+  const Eigen::Index n = NV_LENGTH_S(x);
+  Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(z), n) = Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(x), n).abs();
+}
+void RledInv(N_Vector x, N_Vector z) {
+  const Eigen::Index n = NV_LENGTH_S(x);
+  Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(z), n) = 1.0 / Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(x), n);
+}
+void RledAddConst(N_Vector x, sunrealtype b, N_Vector z) {
+  const Eigen::Index n = NV_LENGTH_S(x);
+  Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(z), n) = Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(x), n) + b;
+}
+
 void UseRledVectorOperations(N_Vector v) {
   v->ops->nvlinearsum = RledLinearSum;
   v->ops->nvscale = RledScale;
+  v->ops->nvwrmsnorm = RledWrmsNorm;
+  v->ops->nvwsqrsumlocal = RledWSqrSumLocal;
+  v->ops->nvconst = RledConst;
+  v->ops->nvabs = RledAbs;
+  v->ops->nvinv = RledInv;
+  v->ops->nvaddconst = RledAddConst;
 }
 
 // CVODE's Newton matrix M = I − γJ is rebuilt from its saved J at every setup:

@@ -85,9 +85,11 @@ struct CvodeOptions {
   ///  - kRled (default): the elementwise operations CVODE uses most, by rled, case
   ///    for case SUNDIALS' algorithms as vectorised loops: the same bits at a
   ///    fraction of the instructions. Vectors: z = a x + b y (N_VLinearSum), z = c x
-  ///    (N_VScale); with kBdf also the dense Newton matrix's copy and M ← c M + I
-  ///    (SUNMatCopy, SUNMatScaleAddI). Reductions (norms, dot products) stay
-  ///    SUNDIALS', whose summation order a vectorised sum would change.
+  ///    (N_VScale), the error weights' z = c, |x|, 1/x, x + b (N_VConst, N_VAbs,
+  ///    N_VInv, N_VAddConst) and the weighted RMS norm (N_VWrmsNorm,
+  ///    N_VWSqrSumLocal: summed in SUNDIALS' sequential order, not vectorised, which
+  ///    would change the bits); with kBdf also the dense Newton matrix's copy and
+  ///    M ← c M + I (SUNMatCopy, SUNMatScaleAddI).
   ///  - kSundials: all of SUNDIALS' own. Kept to cross-check kRled.
   enum class VectorOperations { kRled, kSundials } vector_operations = VectorOperations::kRled;
 };
