@@ -34,6 +34,8 @@ std::vector<std::string> LogColumns() {
   names.push_back("beta_hat");
   add("v", 6);
   add("i", 6);
+  for (const char* name : {"p_d_x", "p_d_y", "p_d_z"}) names.push_back(name);
+  add("R_d", 9);
   return names;
 }
 
@@ -218,7 +220,7 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario,
   // Everything timeseries.csv is made of.
   auto* signals = builder.AddSystem<Multiplexer>(
       "signals", std::vector<PortSpec>{{"q", 6}, {"qdot", 6}, {"q_d", 6}, {"qdot_d", 6}, {"s", 6}, {"beta_hat", 1},
-                                       {"v", 6}, {"i", 6}});
+                                       {"v", 6}, {"i", 6}, {"p_d", 3}, {"R_d", 9}});
   builder.Connect(arm->get_q_output_port(), signals->GetInputPort("q"));
   builder.Connect(arm->get_qdot_output_port(), signals->GetInputPort("qdot"));
   builder.Connect(ik->GetOutputPort("q_d"), signals->GetInputPort("q_d"));
@@ -227,6 +229,10 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario,
   builder.Connect(*beta_hat, signals->GetInputPort("beta_hat"));
   builder.Connect(*voltage, signals->GetInputPort("v"));
   builder.Connect(motors->get_current_output_port(), signals->GetInputPort("i"));
+  // The desired pose as the IK block got it, so that the end-effector errors need no
+  // second evaluation of the trajectory.
+  builder.Connect(trajectory->get_position_output_port(), signals->GetInputPort("p_d"));
+  builder.Connect(trajectory->get_rotation_output_port(), signals->GetInputPort("R_d"));
   auto* logger =
       builder.AddSystem<VectorLogger>("logger", ReferenceLogLayout::kSize, scenario.log_period_s, LogColumns());
   builder.Connect(signals->get_output_port(), logger->get_input_port());

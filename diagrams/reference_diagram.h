@@ -7,7 +7,7 @@
 ///                                                             │  └───────────────── q̇ ─────────────┴──┼───────┼──────┤
 ///                                                             └──────────────────── q ────────────────┼───────┼──────┘
 ///                                                                                           [w_A] ────┘ [w_R]─┘
-///  and a logger of [q, q̇, q_d, q̇_d, s, β̂, v, i] ("signals" → "logger").
+///  and a logger of [q, q̇, q_d, q̇_d, s, β̂, v, i, p_Ed, R_Ed] ("signals" → "logger").
 ///
 /// With `controller.type` pid or computed_torque (Scenario::controller_type) the
 /// "controller" block is that baseline instead (computed torque also reads the motors'
@@ -39,7 +39,9 @@ namespace rled::diagrams {
 /// Where each signal is in the logger's input (and so in the VectorLog it records).
 struct ReferenceLogLayout {
   static constexpr int kQ = 0, kQdot = 6, kQd = 12, kQdotD = 18, kS = 24, kBetaHat = 30, kV = 31, kCurrent = 37;
-  static constexpr int kSize = 43;
+  /// The desired tool position p_Ed and rotation R_Ed (column-major), as the trajectory gave them.
+  static constexpr int kPositionD = 43, kRotationD = 46;
+  static constexpr int kSize = 55;
 };
 
 /// The built diagram and its parts (owned by `diagram`).

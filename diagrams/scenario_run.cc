@@ -29,9 +29,7 @@ VectorLog MakeTimeseries(const Scenario& scenario, const VectorLog& raw) {
   out.Reserve(raw.num_samples());
   const manipulator::Chain chain = MakeRobot(scenario);
   manipulator::Workspace<double> ws(chain);
-  const trajectories::OperationalTrajectory trajectory = MakeTrajectory(scenario);
   Eigen::VectorXd row(Columns::kSize);
-  trajectories::TrajectorySample desired;
   for (int k = 0; k < raw.num_samples(); ++k) {
     const double t = raw.time(k);
     const auto x = raw.sample(k);
@@ -49,15 +47,13 @@ VectorLog MakeTimeseries(const Scenario& scenario, const VectorLog& raw) {
     row[Columns::kEInf] = e.cwiseAbs().maxCoeff();
     row[Columns::kSInf] = x.segment<6>(L::kS).cwiseAbs().maxCoeff();
     // End effector against the desired pose (the paper's Figs. 8–9).
-    const Eigen::Isometry3d pose = manipulator::ToolPose(chain, ws, q);
-    trajectory.EvaluateInto(t, trajectories::OperationalTrajectory::kPosition |
-                                   trajectories::OperationalTrajectory::kRotation, &desired);
-    const Eigen::Vector3d& p_d = desired.position;
-    const Eigen::Matrix3d& R_d = desired.rotation;
-    row.segment<3>(Columns::kP) = pose.translation();
+    const manipulator::Placement<double>& tool = manipulator::ToolFrame(chain, ws, q);
+    const Eigen::Vector3d p_d = x.segment<3>(L::kPositionD);
+    const Eigen::Map<const Eigen::Matrix3d> R_d(x.data() + L::kRotationD);
+    row.segment<3>(Columns::kP) = tool.p;
     row.segment<3>(Columns::kPd) = p_d;
-    row[Columns::kPositionError] = 1e3 * (pose.translation() - p_d).norm();
-    for (int a = 0; a < 3; ++a) row[Columns::kAxisError + a] = (pose.linear().col(a) - R_d.col(a)).norm();
+    row[Columns::kPositionError] = 1e3 * (tool.p - p_d).norm();
+    for (int a = 0; a < 3; ++a) row[Columns::kAxisError + a] = (tool.R.col(a) - R_d.col(a)).norm();
     row.segment<6>(Columns::kQdot) = x.segment<6>(L::kQdot);
     out.Append(t, row);
   }
