@@ -54,6 +54,33 @@ class Lu6 {
     }
     return x;
   }
+  /// An upper bound on ‖A⁻¹‖₁ in O(n²) (not singular()): A⁻¹ = U⁻¹ L⁻¹ P, so ‖A⁻¹‖₁ ≤
+  /// ‖U⁻¹‖₁ ‖L⁻¹‖₁, and for a triangular T, |T⁻¹| ≤ M(T)⁻¹ entrywise with M(T) the
+  /// comparison matrix (|t_ii| on the diagonal, −|t_ij| off it; Higham, Accuracy and
+  /// Stability of Numerical Algorithms, §8.2), whose inverse is non-negative: ‖M(T)⁻¹‖₁
+  /// = max(M(T)⁻ᵀ 1), one triangular solve each. With partial pivoting (|l_ij| ≤ 1) the
+  /// bound is at most 2ⁿ⁻¹ times ‖L⁻¹‖₁ too large, and in practice within a few times.
+  double InverseL1NormBound() const {
+    // M(U)ᵀ y = 1, forward: y_j = (1 + Σ_{i<j} |u_ij| y_i) / |u_jj|.
+    std::array<double, 6> y{};
+    double u_bound = 0.0;
+    for (int j = 0; j < 6; ++j) {
+      double sum = 1.0;
+      for (int i = 0; i < j; ++i) sum += std::abs(lu_(i, j)) * y[static_cast<size_t>(i)];
+      y[static_cast<size_t>(j)] = sum * std::abs(inverse_diagonal_[j]);
+      u_bound = std::max(u_bound, y[static_cast<size_t>(j)]);
+    }
+    // M(L)ᵀ z = 1, backward: z_j = 1 + Σ_{i>j} |l_ij| z_i.
+    std::array<double, 6> z{};
+    double l_bound = 0.0;
+    for (int j = 5; j >= 0; --j) {
+      double sum = 1.0;
+      for (int i = j + 1; i < 6; ++i) sum += std::abs(lu_(i, j)) * z[static_cast<size_t>(i)];
+      z[static_cast<size_t>(j)] = sum;
+      l_bound = std::max(l_bound, sum);
+    }
+    return u_bound * l_bound;
+  }
   /// ‖A⁻¹‖₁, the largest column sum of |A⁻¹| (not singular()): A⁻¹ = U⁻¹ L⁻¹ P by row
   /// operations on P, six columns at a time (a row-major matrix, so each row operation
   /// is a vector operation).
@@ -108,13 +135,15 @@ JointSpaceMotion OperationalToJointSpace(const Chain& chain, Workspace<double>& 
   internal::JacobianUnchecked(ws);
   const Matrix6d J = ws.jacobian;
   const Lu6 lu(J);
-  // The screen: the exact 1-norm condition number κ₁ = ‖J‖₁ ‖J⁻¹‖₁ from the LU (J⁻¹ by
-  // row operations: cheaper than Eigen's rcond estimate, which iterates, and was 40 % of
-  // this function), and κ₂ ≤ n κ₁ (as
-  // ‖A‖₂ ≤ √n ‖A‖₁ for n × n A). So 6 κ₁ ≤ max proves κ₂ ≤ max; otherwise (near a
-  // singularity only) the exact 2-norm condition number decides and goes into the error.
-  if (lu.singular() ||
-      !(6.0 * J.cwiseAbs().colwise().sum().maxCoeff() * lu.InverseL1Norm() <= options.max_condition_number)) {
+  // The screen, in three tiers, each an upper bound on the 2-norm condition number κ₂:
+  // κ₂ ≤ n κ₁ (as ‖A‖₂ ≤ √n ‖A‖₁ for n × n A), with κ₁ = ‖J‖₁ ‖J⁻¹‖₁ first from the
+  // O(n²) bound on ‖J⁻¹‖₁ of the LU factors (enough away from singularities: ~100
+  // instructions), then exact from J⁻¹ by row operations (cheaper than Eigen's rcond
+  // estimate, which iterates); only near a singularity does the exact κ₂ (SVD) decide
+  // and go into the error.
+  const double J_norm = lu.singular() ? 0.0 : J.cwiseAbs().colwise().sum().maxCoeff();
+  if (lu.singular() || (!(6.0 * J_norm * lu.InverseL1NormBound() <= options.max_condition_number) &&
+                        !(6.0 * J_norm * lu.InverseL1Norm() <= options.max_condition_number))) {
     double condition = JacobianConditionNumber(J);
     // An exactly zero pivot cannot be solved with, whatever the SVD rounds σ_min to.
     if (lu.singular() && condition <= options.max_condition_number) {
