@@ -124,7 +124,7 @@ void Diagram::DoCalcOutput(const Context& context, int port, Eigen::Ref<Eigen::V
 
 double Diagram::DoGetNextEventTime(double time, EventKind kind) const {
   double next = std::numeric_limits<double>::infinity();
-  for (const auto& system : systems_) next = std::min(next, system->DoGetNextEventTime(time, kind));
+  for (int s : with_events_) next = std::min(next, systems_[static_cast<std::size_t>(s)]->DoGetNextEventTime(time, kind));
   return next;
 }
 
@@ -147,15 +147,16 @@ void Diagram::DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::Vec
 }
 
 bool Diagram::DoHasPublishAt(double time, bool per_step) const {
-  for (const auto& system : systems_) {
-    if (system->DoHasPublishAt(time, per_step)) return true;
+  for (int s : with_events_) {
+    if (systems_[static_cast<std::size_t>(s)]->DoHasPublishAt(time, per_step)) return true;
   }
   return false;
 }
 
 Diagram::PublishScan Diagram::ScanPublish(double time, bool per_step) const {
   PublishScan scan;
-  for (const auto& system : systems_) {
+  for (int s : with_events_) {
+    const System* system = systems_[static_cast<std::size_t>(s)].get();
     if (!system->DoHasPublishAt(time, per_step)) continue;
     scan.due = true;
     if (system->DoPublishReadsInputsAt(time, per_step)) {
@@ -177,7 +178,8 @@ void Diagram::DoPublish(const Context& context, bool per_step) const {
   // The blocks' inputs are the outputs of others: evaluate them, unless every handler
   // due reads state only (e.g. a per-step divergence check after every step).
   if (scan.reads_inputs) EvalAllOutputs(context);
-  for (std::size_t s = 0; s < systems_.size(); ++s) {
+  for (int k : with_events_) {
+    const auto s = static_cast<std::size_t>(k);
     if (systems_[s]->DoHasPublishAt(t, per_step)) systems_[s]->DoPublish(*context.subcontexts_[s], per_step);
   }
 }

@@ -68,6 +68,7 @@ class Diagram final : public System {
   void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const override;
   void DoPublish(const Context& context, bool per_step) const override;
   bool DoHasPublishAt(double time, bool per_step) const override;
+  bool DoHasAnyEvents() const override { return !with_events_.empty(); }
   bool DoPublishReadsInputsAt(double time, bool per_step) const override;
   // One pass over the subsystems: is a publish handler due, and does a due one read inputs?
   struct PublishScan {
@@ -101,6 +102,7 @@ class Diagram final : public System {
   std::vector<int> discrete_offsets_;
   std::vector<int> with_continuous_state_;
   std::vector<int> with_discrete_state_;
+  std::vector<int> with_events_;  // the subsystems whose DoHasAnyEvents() is true
 };
 
 }  // namespace rled

@@ -296,6 +296,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     diagram->discrete_offsets_.push_back(xd);
     if (systems_[s]->num_continuous_states() > 0) diagram->with_continuous_state_.push_back(static_cast<int>(s));
     if (systems_[s]->num_discrete_states() > 0) diagram->with_discrete_state_.push_back(static_cast<int>(s));
+    if (systems_[s]->DoHasAnyEvents()) diagram->with_events_.push_back(static_cast<int>(s));
     xc += systems_[s]->num_continuous_states();
     xd += systems_[s]->num_discrete_states();
     systems_[s]->parent_ = diagram.get();

@@ -159,6 +159,9 @@ class LeafSystem : public System {
   void DoCalcDiscreteUpdate(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const final;
   void DoPublish(const Context& context, bool per_step) const final;
   bool DoHasPublishAt(double time, bool per_step) const final;
+  bool DoHasAnyEvents() const final {
+    return !periodic_updates_.empty() || !periodic_publishes_.empty() || !per_step_publishes_.empty();
+  }
   bool DoPublishReadsInputsAt(double time, bool per_step) const final;
   void CheckPeriod(const char* what, double period, double offset) const;
 

@@ -132,6 +132,10 @@ class System {
   virtual void DoPublish(const Context& context, bool per_step) const = 0;
   virtual bool DoHasPublishAt(double time, bool per_step) const = 0;
   virtual bool DoPublishReadsInputsAt(double time, bool per_step) const = 0;
+  /// Whether the system has any event at all (a periodic update or publish, a per-step
+  /// publish), so that a Diagram asks only those subsystems about events. The default,
+  /// true, is always correct.
+  virtual bool DoHasAnyEvents() const { return true; }
 
   // For subclasses that create contexts.
   static std::unique_ptr<Context> NewContext(const System* system, int num_input_ports);

@@ -1,5 +1,6 @@
 #include "rled/framework/diagram.h"
 
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -127,6 +128,32 @@ TEST(DiagramTest, PublishEvaluatesOutputsOnlyForHandlersThatReadInputs) {
     EXPECT_EQ(calls, reads_input ? 1 : 0);
     EXPECT_EQ(seen, reads_input ? 1.0 : -1.0);
   }
+}
+
+TEST(DiagramTest, EventsOfASubsystemNestedAmongEventlessOnesAreFound) {
+  // A diagram asks only the subsystems that have events; a nested diagram has them when
+  // one of its own subsystems does.
+  double seen = 0.0;
+  int calls = 0;
+  DiagramBuilder inner_builder("inner");
+  auto* source = inner_builder.AddSystem<CountingSource>(&calls);
+  auto* watcher = inner_builder.AddSystem<StepWatcher>(true, &seen);
+  inner_builder.Connect(*source, *watcher);
+  DiagramBuilder builder("outer");
+  auto* before = builder.AddSystem<CountingSource>(&calls, "before");
+  builder.AddSystem(inner_builder.Build());
+  auto* after = builder.AddSystem<PassThrough>("after", 1);
+  builder.Connect(*before, *after);
+  auto with_events = builder.Build();
+  auto context = with_events->CreateDefaultContext();
+  EXPECT_TRUE(with_events->HasPublishAt(0.5, /*per_step=*/true));
+  EXPECT_FALSE(with_events->HasPublishAt(0.5, /*per_step=*/false));
+  with_events->Publish(*context, /*per_step=*/true);
+  EXPECT_EQ(seen, 1.0);
+
+  auto quiet = MakeChain("quiet");
+  EXPECT_FALSE(quiet->HasPublishAt(0.0, /*per_step=*/true));
+  EXPECT_EQ(quiet->GetNextPublishTime(0.0), std::numeric_limits<double>::infinity());
 }
 
 // Only outputs that something reads are computed for derivatives: an unconnected one
