@@ -16,12 +16,16 @@ namespace {
 
 /// LU with partial pivoting of a 6 × 6 matrix, P A = L U, in plain loops: for this size
 /// Eigen's PartialPivLU and its inverse() go through its blocked (GEMM) kernels, which cost
-/// more than the arithmetic.
+/// more than the arithmetic. The loops are unrolled (their bounds are known, but GCC
+/// keeps triangular loops rolled): the same operations in the same order, ~40 % fewer
+/// instructions.
 class Lu6 {
  public:
   explicit Lu6(const Matrix6d& A) : lu_(A) {
+    #pragma GCC unroll 6
     for (int k = 0; k < 6; ++k) {
       int pivot_row = k;
+      #pragma GCC unroll 6
       for (int i = k + 1; i < 6; ++i) {
         if (std::abs(lu_(i, k)) > std::abs(lu_(pivot_row, k))) pivot_row = i;
       }
@@ -33,9 +37,11 @@ class Lu6 {
       if (pivot_row != k) lu_.row(k).swap(lu_.row(pivot_row));
       const double inverse_pivot = 1.0 / lu_(k, k);
       inverse_diagonal_[k] = inverse_pivot;
+      #pragma GCC unroll 6
       for (int i = k + 1; i < 6; ++i) {
         const double l = lu_(i, k) * inverse_pivot;
         lu_(i, k) = l;
+        #pragma GCC unroll 6
         for (int j = k + 1; j < 6; ++j) lu_(i, j) -= l * lu_(k, j);
       }
     }
@@ -44,11 +50,16 @@ class Lu6 {
   /// A⁻¹ b (not singular()).
   Vector6d Solve(const Vector6d& b) const {
     Vector6d x = b;
+    #pragma GCC unroll 6
     for (int k = 0; k < 6; ++k) std::swap(x[k], x[row_[static_cast<size_t>(k)]]);
+    #pragma GCC unroll 6
     for (int i = 1; i < 6; ++i) {
+      #pragma GCC unroll 6
       for (int j = 0; j < i; ++j) x[i] -= lu_(i, j) * x[j];
     }
+    #pragma GCC unroll 6
     for (int i = 5; i >= 0; --i) {
+      #pragma GCC unroll 6
       for (int j = i + 1; j < 6; ++j) x[i] -= lu_(i, j) * x[j];
       x[i] *= inverse_diagonal_[i];
     }
