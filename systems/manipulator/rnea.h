@@ -48,23 +48,32 @@ void RneaUnchecked(Workspace<S>& ws, bool with_velocity, bool with_acceleration,
     Vector3<S>& omega = ws.local_omega[k];
     Vector3<S>& omega_dot = ws.local_omega_dot[k];
     Vector3<S>& acceleration = ws.local_acceleration[k];
-    const Vector3<S> omega_parent_here = relative.R.transpose() * omega_parent;
-    omega = omega_parent_here;
+    const Vector3<S>& c = joint.com_in_joint;
     omega_dot.noalias() = relative.R.transpose() * omega_dot_parent;
     if (with_velocity) {
-      omega += axis * ws.v[i];
+      const Vector3<S> omega_parent_here = relative.R.transpose() * omega_parent;
+      omega = omega_parent_here + axis * ws.v[i];
       omega_dot += omega_parent_here.cross(axis) * ws.v[i];
+      if (with_acceleration) omega_dot += axis * ws.a[i];
+      const Vector3<S> parent_origin_acceleration = omega_dot_parent.cross(relative.p) +
+                                                    omega_parent.cross(omega_parent.cross(relative.p)) +
+                                                    acceleration_parent;
+      acceleration.noalias() = relative.R.transpose() * parent_origin_acceleration;
+      const Vector3<S> com_acceleration = omega_dot.cross(c) + omega.cross(omega.cross(c)) + acceleration;
+      ws.force[k] = joint.mass * com_acceleration;
+      const Vector3<S> I_omega = joint.inertia_about_com_in_joint * omega;
+      ws.moment[k] = joint.inertia_about_com_in_joint * omega_dot + omega.cross(I_omega);
+    } else {
+      // q̇ = 0 (M q̈ and g): ω = 0 on every link, so the centripetal and gyroscopic terms
+      // ω × (ω × p), ω × (ω × c), ω × I ω of Craig's eqs. 6.47–6.50 vanish exactly and are
+      // not evaluated (MassMatrixTimes, GravityTorques).
+      omega.setZero();
+      if (with_acceleration) omega_dot += axis * ws.a[i];
+      const Vector3<S> parent_origin_acceleration = omega_dot_parent.cross(relative.p) + acceleration_parent;
+      acceleration.noalias() = relative.R.transpose() * parent_origin_acceleration;
+      ws.force[k] = joint.mass * (omega_dot.cross(c) + acceleration);
+      ws.moment[k].noalias() = joint.inertia_about_com_in_joint * omega_dot;
     }
-    if (with_acceleration) omega_dot += axis * ws.a[i];
-    const Vector3<S> parent_origin_acceleration = omega_dot_parent.cross(relative.p) +
-                                                  omega_parent.cross(omega_parent.cross(relative.p)) +
-                                                  acceleration_parent;
-    acceleration.noalias() = relative.R.transpose() * parent_origin_acceleration;
-    const Vector3<S>& c = joint.com_in_joint;
-    const Vector3<S> com_acceleration = omega_dot.cross(c) + omega.cross(omega.cross(c)) + acceleration;
-    ws.force[k] = joint.mass * com_acceleration;
-    const Vector3<S> I_omega = joint.inertia_about_com_in_joint * omega;
-    ws.moment[k] = joint.inertia_about_com_in_joint * omega_dot + omega.cross(I_omega);
     omega_parent = omega;
     omega_dot_parent = omega_dot;
     acceleration_parent = acceleration;
