@@ -11,11 +11,17 @@
 /// link of mass m, COM c (base frame) and inertia I_c about it (R I_c Rᵀ in the base frame)
 /// has I_i = [R I_c Rᵀ − m [c]×², m [c]×; m [c]×ᵀ, m 1].
 ///
-/// Passes:
-///   1 (out)  v_i = v_{i−1} + S_i q̇_i,  c_i = v_i × S_i q̇_i,  I^A_i = I_i,  p^A_i = v_i ×* I_i v_i
+/// Passes (RBDA Table 7.1, with the velocity products summed along the chain, below):
+///   1 (out)  v_i = v_{i−1} + S_i q̇_i,  c_i = v_i × S_i q̇_i,  C_i = C_{i−1} + c_i,
+///            I^A_i = I_i,  p^A_i = I_i C_i + v_i ×* I_i v_i
 ///   2 (in)   U = I^A S,  D = Sᵀ U + MM_i,  u = τ_i [− d_i q̇_i] − Sᵀ p^A,
-///            I^A_{i−1} += I^A − U Uᵀ / D,  p^A_{i−1} += p^A + (I^A − U Uᵀ / D) c + U u / D
-///   3 (out)  a' = a_{i−1} + c_i,  q̈_i = (u − Uᵀ a') / D,  a_i = a' + S q̈_i,  a_0 = [0; −g]
+///            I^A_{i−1} += I^A − U Uᵀ / D,  p^A_{i−1} += p^A + U u / D
+///   3 (out)  q̈_i = (u − Uᵀ ā_{i−1}) / D,  ā_i = ā_{i−1} + S q̈_i,  ā_{−1} = [0; −g]
+/// Table 7.1 carries a_i = a_{i−1} + c_i + S_i q̈_i and adds I^a_i c_i to p^a_i in pass 2,
+/// a product with the dense I^a. Here ā_i = a_i − C_i (C_i = Σ_{j ≤ i} c_j) instead: then
+/// ā_i = ā_{i−1} + S_i q̈_i has no bias term, and link i's force I_i a_i + v_i ×* I_i v_i
+/// = I_i ā_i + (I_i C_i + v_i ×* I_i v_i), so the c's enter once, through the sparse link
+/// inertia I_i of pass 1. The same equations, measured fewer instructions.
 /// In joint frames instead (each link's quantities in its own frame, Featherstone's form)
 /// pass 2 must carry I^a to the parent frame, three 3 × 3 congruences per joint: that
 /// variant, measured, was 15–35 % slower than this one on the paper's arm.
@@ -39,6 +45,7 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
   ForwardKinematicsUnchecked(ws);
   // Pass 1, outward.
   Vector3<S> omega = Vector3<S>::Zero(), velocity = Vector3<S>::Zero();
+  Vector3<S> sum_angular = Vector3<S>::Zero(), sum_linear = Vector3<S>::Zero();  // C_i
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     const JointConstantsOf<S>& joint = ws.joint[k];
@@ -50,20 +57,25 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
     omega += rate_angular;
     velocity += rate_linear;
     // c = v × (S q̇) = [ω × w; ω × u + v × w] for S q̇ = [w; u].
-    ws.velocity_product_angular[k] = omega.cross(rate_angular);
-    ws.velocity_product_linear[k] = omega.cross(rate_linear) + velocity.cross(rate_angular);
+    sum_angular += omega.cross(rate_angular);
+    sum_linear += omega.cross(rate_linear) + velocity.cross(rate_angular);
     Vector3<S> h;
     Matrix3<S>& A = ws.articulated_angular[k];
     LinkInertiaAboutBaseOrigin(ws, k, h, A);
     ws.articulated_coupling[k] << S(0), -h.z(), h.y(), h.z(), S(0), -h.x(), -h.y(), h.x(), S(0);  // [h]×
     ws.articulated_linear[k] = joint.mass * Matrix3<S>::Identity();
-    // Momentum I v = [A ω + h × v; m v − h × ω], bias v ×* (I v) = [ω × n + v × f; ω × f].
-    const Vector3<S> angular_momentum = Times(A, omega) + h.cross(velocity);
-    const Vector3<S> linear_momentum = joint.mass * velocity - h.cross(omega);
-    ws.bias_moment[k] = omega.cross(angular_momentum) + velocity.cross(linear_momentum);
-    ws.bias_force[k] = omega.cross(linear_momentum);
+    // p^A = I C + v ×* (I v) with I v = [A ω + h × v; m v − h × ω] and v ×* [n; f] =
+    // [ω × n + v × f; ω × f] (RBDA eq. 2.24); by the Jacobi identity ω × (h × v) − v × (h × ω)
+    // = h × (ω × v), and v × v = 0, so
+    //   p^A = [ω × A ω + A C_ω + h × e;  m e + (h × ω) × ω + C_ω × h],  e = ω × v + C_v:
+    // six cross products instead of nine.
+    const Vector3<S> e = omega.cross(velocity) + sum_linear;
+    ws.bias_moment[k] = omega.cross(Times(A, omega)) + Times(A, sum_angular) + h.cross(e);
+    ws.bias_force[k] = joint.mass * e + h.cross(omega).cross(omega) + sum_angular.cross(h);
   }
-  // Pass 2, inward.
+  // Pass 2, inward. A and C of I^A = [A B; Bᵀ C] are symmetric (the link inertias are,
+  // and so is every downdate U Uᵀ / D added to them), so only their upper triangles are
+  // read and written here (SymmetricTimes, the loop below): 6 entries each instead of 9.
   for (int i = n - 1; i >= 0; --i) {
     const size_t k = static_cast<size_t>(i);
     const JointConstantsOf<S>& joint = ws.joint[k];
@@ -72,8 +84,8 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
     const Matrix3<S>& A = ws.articulated_angular[k];
     const Matrix3<S>& B = ws.articulated_coupling[k];
     const Matrix3<S>& C = ws.articulated_linear[k];
-    const Vector3<S> U_moment = Times(A, z) + Times(B, s);
-    const Vector3<S> U_force = TransposeTimes(B, z) + Times(C, s);
+    const Vector3<S> U_moment = SymmetricTimes(A, z) + Times(B, s);
+    const Vector3<S> U_force = TransposeTimes(B, z) + SymmetricTimes(C, s);
     const S pivot = z.dot(U_moment) + s.dot(U_force) + joint.rotor_inertia;
     if (!(ValueOf(pivot) > 0.0)) {
       std::ostringstream message;
@@ -89,35 +101,29 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
     ws.articulated_pivot_inverse[k] = pivot_inverse;
     ws.articulated_torque[k] = u;
     if (i == 0) break;
-    // I^a = I^A − U Uᵀ / D and p^a = p^A + I^a c + U u / D, added to the parent's.
+    // p^a = p^A + U u / D (no I^a c term: see ā above), added to the parent's.
+    const S w = u * pivot_inverse;
+    ws.bias_moment[k - 1] += ws.bias_moment[k] + U_moment * w;
+    ws.bias_force[k - 1] += ws.bias_force[k] + U_force * w;
+    // I^a = I^A − U Uᵀ / D added to the parent's, the upper triangles of A and C only.
     const Vector3<S> U_moment_scaled = U_moment * pivot_inverse;
     const Vector3<S> U_force_scaled = U_force * pivot_inverse;
     Matrix3<S>& A_parent = ws.articulated_angular[k - 1];
     Matrix3<S>& B_parent = ws.articulated_coupling[k - 1];
     Matrix3<S>& C_parent = ws.articulated_linear[k - 1];
-    Matrix3<S> A_a = A, B_a = B, C_a = C;
-    A_a.noalias() -= U_moment_scaled * U_moment.transpose();
-    B_a.noalias() -= U_moment_scaled * U_force.transpose();
-    C_a.noalias() -= U_force_scaled * U_force.transpose();
-    const Vector3<S>& c_angular = ws.velocity_product_angular[k];
-    const Vector3<S>& c_linear = ws.velocity_product_linear[k];
-    Vector3<S>& p_moment = ws.bias_moment[k - 1];
-    Vector3<S>& p_force = ws.bias_force[k - 1];
-    p_moment += ws.bias_moment[k] + U_moment_scaled * u;
-    p_force += ws.bias_force[k] + U_force_scaled * u;
-    p_moment += Times(A_a, c_angular) + Times(B_a, c_linear);
-    p_force += TransposeTimes(B_a, c_angular) + Times(C_a, c_linear);
-    A_parent += A_a;
-    B_parent += B_a;
-    C_parent += C_a;
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row <= col; ++row) {
+        A_parent(row, col) += A(row, col) - U_moment_scaled[row] * U_moment[col];
+        C_parent(row, col) += C(row, col) - U_force_scaled[row] * U_force[col];
+      }
+      for (int row = 0; row < 3; ++row) B_parent(row, col) += B(row, col) - U_moment_scaled[row] * U_force[col];
+    }
   }
-  // Pass 3, outward. A base accelerating upwards at −g stands for gravity.
+  // Pass 3, outward, on ā. A base accelerating upwards at −g stands for gravity.
   Vector3<S> alpha = Vector3<S>::Zero();
   Vector3<S> acceleration = -ws.gravity;
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
-    alpha += ws.velocity_product_angular[k];
-    acceleration += ws.velocity_product_linear[k];
     const S qdd = (ws.articulated_torque[k] - ws.articulated_axis_moment[k].dot(alpha) -
                    ws.articulated_axis_force[k].dot(acceleration)) *
                   ws.articulated_pivot_inverse[k];

@@ -21,6 +21,14 @@ template <class S>
   return M.col(0) * x.x() + M.col(1) * x.y() + M.col(2) * x.z();
 }
 
+/// M x for a symmetric M of which only the upper triangle is read (Aba's A and C).
+template <class S>
+[[gnu::always_inline]] inline Vector3<S> SymmetricTimes(const Matrix3<S>& M, const Vector3<S>& x) {
+  return Vector3<S>(M(0, 0) * x.x() + M(0, 1) * x.y() + M(0, 2) * x.z(),
+                    M(0, 1) * x.x() + M(1, 1) * x.y() + M(1, 2) * x.z(),
+                    M(0, 2) * x.x() + M(1, 2) * x.y() + M(2, 2) * x.z());
+}
+
 template <class S>
 [[gnu::always_inline]] inline void RightMultiplyByJointRotation(const Matrix3<S>& R, AxisKind kind, const Vector3<S>& axis, const S& c,
                                   const S& s, Matrix3<S>& out) {

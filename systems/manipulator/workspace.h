@@ -82,8 +82,7 @@ struct Workspace {
     for (auto* array : {&omega, &omega_dot, &origin_velocity, &origin_acceleration, &axis, &axis_dot,
                         &axis_ddot, &local_omega, &local_omega_dot, &local_acceleration, &force, &moment,
                         &composite_first_moment, &motion_subspace_linear, &bias_moment, &bias_force,
-                        &velocity_product_angular, &velocity_product_linear, &articulated_axis_moment,
-                        &articulated_axis_force}) {
+                        &articulated_axis_moment, &articulated_axis_force}) {
       array->fill(Vector3<S>::Zero());
     }
     composite_mass.fill(S(0));
@@ -146,10 +145,10 @@ struct Workspace {
   // Aba and ForwardDynamics (articulated-body algorithm, aba.h), after ForwardKinematics;
   // spatial vectors [angular; linear] in the base frame about the base origin:
   std::array<Vector3<S>, kMaxJoints> motion_subspace_linear;  ///< o_i × z_i: S_i = [z_i; o_i × z_i] (Crba too)
-  std::array<Vector3<S>, kMaxJoints> velocity_product_angular, velocity_product_linear;  ///< c_i = v_i × S_i q̇_i
-  /// Articulated-body inertia I^A_i = [A B; Bᵀ C] (A, C symmetric).
+  /// Articulated-body inertia I^A_i = [A B; Bᵀ C] (A, C symmetric: Aba keeps only their
+  /// upper triangles up to date, the lower ones hold link i's own inertia).
   std::array<Matrix3<S>, kMaxJoints> articulated_angular, articulated_coupling, articulated_linear;
-  std::array<Vector3<S>, kMaxJoints> bias_moment, bias_force;  ///< p^A_i
+  std::array<Vector3<S>, kMaxJoints> bias_moment, bias_force;  ///< p^A_i (with I_i C_i, aba.h)
   std::array<Vector3<S>, kMaxJoints> articulated_axis_moment, articulated_axis_force;  ///< U_i = I^A_i S_i
   std::array<S, kMaxJoints> articulated_pivot_inverse;  ///< 1 / D_i, D_i = S_iᵀ U_i + rotor inertia
   std::array<S, kMaxJoints> articulated_torque;         ///< u_i = τ_i [− d_i q̇_i] − S_iᵀ p^A_i
