@@ -12,6 +12,10 @@ namespace internal {
 /// ForwardKinematics: COM c = o_i + R_i c_i, first moment h = m c, and the rotational
 /// inertia A = R_i I_c R_iᵀ − m [c]×² = R_i I_c R_iᵀ + m (|c|² 1 − c cᵀ) (symmetric; the
 /// upper triangle is computed and mirrored). The spatial inertia is [A, [h]×; [h]×ᵀ, m 1].
+/// R I_c Rᵀ is the same in the joint frame and in the link frame (R_link = R_i R_link-in-joint,
+/// I_c rotated to match); an inertia diagonal in the link frame, diag(d), takes the link
+/// frame's R_link diag(d) R_linkᵀ: 9 products for R diag(d) instead of 27 for R I_c.
+/// Needs the link frames of ForwardKinematics too.
 template <class S>
 [[gnu::always_inline]] inline void LinkInertiaAboutBaseOrigin(const Workspace<S>& ws, size_t k, Vector3<S>& h,
                                                               Matrix3<S>& A) {
@@ -20,11 +24,17 @@ template <class S>
   const Vector3<S> com = frame.p + Times(frame.R, joint.com_in_joint);
   h = joint.mass * com;
   Matrix3<S> rotated;  // R I_c
-  for (int j = 0; j < 3; ++j) rotated.col(j) = Times(frame.R, Vector3<S>(joint.inertia_about_com_in_joint.col(j)));
+  const Matrix3<S>* R = &frame.R;
+  if (joint.inertia_diagonal_in_link) {
+    R = &ws.link_frames[k].R;
+    for (int j = 0; j < 3; ++j) rotated.col(j) = R->col(j) * joint.principal_moments_in_link[j];
+  } else {
+    for (int j = 0; j < 3; ++j) rotated.col(j) = Times(frame.R, Vector3<S>(joint.inertia_about_com_in_joint.col(j)));
+  }
   const S h_dot_c = h.dot(com);
   for (int c = 0; c < 3; ++c) {
     for (int r = 0; r <= c; ++r) {
-      A(r, c) = rotated.row(r).dot(frame.R.row(c)) - h[r] * com[c];
+      A(r, c) = rotated.row(r).dot(R->row(c)) - h[r] * com[c];
       if (r != c) A(c, r) = A(r, c);
     }
     A(c, c) += h_dot_c;

@@ -34,6 +34,11 @@ struct JointConstantsOf {
   S mass = S(0);
   Vector3<S> com_in_joint = Vector3<S>::Zero();
   Matrix3<S> inertia_about_com_in_joint = Matrix3<S>::Zero();
+  /// The inertia about the COM is diagonal in the link frame (the usual form of a DH
+  /// table's link data), with these moments: LinkInertiaAboutBaseOrigin then rotates it
+  /// by the link frame, 9 products instead of 27 for R I_c.
+  bool inertia_diagonal_in_link = false;
+  Vector3<S> principal_moments_in_link = Vector3<S>::Zero();
   S rotor_inertia = S(0);
   S viscous_friction = S(0);
 };
@@ -61,6 +66,10 @@ struct Workspace {
       j.mass = S(c.mass);
       j.com_in_joint = c.com_in_joint.cast<S>();
       j.inertia_about_com_in_joint = c.inertia_about_com_in_joint.cast<S>();
+      const Eigen::Matrix3d& I_link = chain_in.link(i).inertia.inertia_about_com;
+      j.inertia_diagonal_in_link = I_link(0, 1) == 0.0 && I_link(0, 2) == 0.0 && I_link(1, 2) == 0.0 &&
+                                   I_link(1, 0) == 0.0 && I_link(2, 0) == 0.0 && I_link(2, 1) == 0.0;
+      j.principal_moments_in_link = I_link.diagonal().cast<S>();
       j.rotor_inertia = S(c.rotor_inertia);
       j.viscous_friction = S(c.viscous_friction);
     }
