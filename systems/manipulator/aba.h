@@ -56,11 +56,22 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
     const Vector3<S> rate_angular = z * ws.v[i], rate_linear = s * ws.v[i];
     omega += rate_angular;
     velocity += rate_linear;
-    // c = v × (S q̇) = [ω × w; ω × u + v × w] for S q̇ = [w; u].
-    sum_angular += omega.cross(rate_angular);
-    sum_linear += omega.cross(rate_linear) + velocity.cross(rate_angular);
-    Vector3<S> h;
+    // c = v × (S q̇) = [ω × w; ω × u + v × w] for S q̇ = [w; u]; c_0 = 0 exactly (v_0 = S_0 q̇_0).
+    if (i > 0) {
+      sum_angular += omega.cross(rate_angular);
+      sum_linear += omega.cross(rate_linear) + velocity.cross(rate_angular);
+    }
     Matrix3<S>& A = ws.articulated_angular[k];
+    if (joint.massless) {
+      // I_i = 0, so p^A_i = I_i C_i + v_i ×* I_i v_i = 0 too (a massless link, MODEL.md §2).
+      A.setZero();
+      ws.articulated_coupling[k].setZero();
+      ws.articulated_linear[k].setZero();
+      ws.bias_moment[k].setZero();
+      ws.bias_force[k].setZero();
+      continue;
+    }
+    Vector3<S> h;
     LinkInertiaAboutBaseOrigin(ws, k, h, A);
     ws.articulated_coupling[k] << S(0), -h.z(), h.y(), h.z(), S(0), -h.x(), -h.y(), h.x(), S(0);  // [h]×
     ws.articulated_linear[k] = joint.mass * Matrix3<S>::Identity();

@@ -39,6 +39,8 @@ struct JointConstantsOf {
   /// by the link frame, 9 products instead of 27 for R I_c.
   bool inertia_diagonal_in_link = false;
   Vector3<S> principal_moments_in_link = Vector3<S>::Zero();
+  /// No mass and no inertia (link 5 of the paper's arm): Aba skips its inertia and bias.
+  bool massless = false;
   S rotor_inertia = S(0);
   S viscous_friction = S(0);
 };
@@ -70,6 +72,7 @@ struct Workspace {
       j.inertia_diagonal_in_link = I_link(0, 1) == 0.0 && I_link(0, 2) == 0.0 && I_link(1, 2) == 0.0 &&
                                    I_link(1, 0) == 0.0 && I_link(2, 0) == 0.0 && I_link(2, 1) == 0.0;
       j.principal_moments_in_link = I_link.diagonal().cast<S>();
+      j.massless = c.mass == 0.0 && I_link.isZero(0.0);
       j.rotor_inertia = S(c.rotor_inertia);
       j.viscous_friction = S(c.viscous_friction);
     }
