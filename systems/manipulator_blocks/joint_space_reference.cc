@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "rled/framework/error.h"
+#include "rled/framework/same_values.h"
 #include "rled/systems/manipulator/workspace.h"
 
 namespace rled::manipulator {
@@ -77,6 +78,16 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
   const Eigen::VectorXd& twist = get_input_port(kTwistInput).Eval(context);
   const Eigen::VectorXd& acceleration = get_input_port(kAccelerationInput).Eval(context);
   const auto reference = context.get_discrete_state();
+  // The record is reused when (t, inputs, reference) are those it holds; compared in place,
+  // the time first (a new time is the usual miss).
+  const double* held = cache.key.data();
+  if (cache.valid && held[0] == context.get_time() && SameValues(held + 1, position.data(), 3) &&
+      SameValues(held + 4, rotation.data(), 9) && SameValues(held + 13, twist.data(), 6) &&
+      SameValues(held + 19, acceleration.data(), 6) &&
+      (!options_.with_jerk || SameValues(held + 25, get_input_port(kJerkInput).Eval(context).data(), 6)) &&
+      SameValues(held + 31, reference.data(), 7)) {
+    return cache;
+  }
   Cache::Key key;
   key[0] = context.get_time();
   key.segment<3>(1) = position;
@@ -89,7 +100,6 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
     key.segment<6>(25).setZero();
   }
   key.segment<7>(31) = reference;
-  if (cache.valid && key == cache.key) return cache;
   cache.valid = false;
   const JointSpaceReferenceTable::Entry* precomputed =
       options_.precomputed ? options_.precomputed->Find(key) : nullptr;
