@@ -1,5 +1,6 @@
 #include "rled/framework/primitives/multiplexer.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "rled/framework/primitives/primitive_checks.h"
@@ -21,8 +22,12 @@ Multiplexer::Multiplexer(std::string name, std::vector<PortSpec> inputs) : LeafS
   }
   // A lambda capturing only `this`, inlined into std::function's invoker (see gain.cc).
   DeclareOutputPort("y", total, [this](const Context& context, Eigen::Ref<Eigen::VectorXd> y) {
-    for (std::size_t i = 0; i < inputs_.size(); ++i)
-      y.segment(offsets_[i], inputs_[i]->size()) = inputs_[i]->Eval(context);
+    // Plain copies: Eigen's dynamic-size segment assignment costs several times the copy
+    // for these short pieces.
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+      const Eigen::VectorXd& u = inputs_[i]->Eval(context);
+      std::copy_n(u.data(), u.size(), y.data() + offsets_[i]);
+    }
   });
 }
 
