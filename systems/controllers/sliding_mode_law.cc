@@ -35,7 +35,6 @@ const char* LawName(SlidingModeLaw law, bool use_reference_jerk) {
 
 // The same function as the IK's (bit for bit), which skips std::remainder for the
 // angles met here (tracking errors within ±2.5π): it was 2 % of a reference run.
-double WrapToPi(double angle) { return manipulator::WrapAngle(angle); }
 
 TrackingError ComputeTrackingError(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const Eigen::Ref<const Eigen::VectorXd>& qdot,

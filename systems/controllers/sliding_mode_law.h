@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "rled/systems/manipulator/inverse_kinematics.h"
 #include "rled/systems/manipulator/types.h"
 
 namespace rled::controllers {
@@ -39,7 +40,7 @@ enum class SlidingModeLaw {
 const char* LawName(SlidingModeLaw law, bool use_reference_jerk);
 
 /// An angle wrapped to (−π, π].
-double WrapToPi(double angle);
+inline double WrapToPi(double angle) { return manipulator::WrapAngle(angle); }
 
 /// The tracking errors of MODEL.md §3: e = wrap(q − q_d) joint by joint (angles compared
 /// modulo 2π), ė = q̇ − q̇_d, ë = q̈ − q̈_d. All arguments have the same size (≤ kMaxJoints).

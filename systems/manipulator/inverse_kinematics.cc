@@ -25,24 +25,15 @@ std::string Meters(double x) {
 
 }  // namespace
 
-double WrapAngle(double angle) {
-  // Within [−2.5π, 2.5π] (every angle the IK forms), one exact step of 2π: for x in
-  // (π, 2.5π], x − 2π is exact (Sterbenz: 2π/2 ≤ x ≤ 2·2π) and equals std::remainder(x, 2π),
-  // which costs tens of nanoseconds a call (half of the IK's time); likewise x + 2π for x
-  // in [−2.5π, −π], where −π maps to π. The bound keeps the result well inside (−π, π].
-  constexpr double kTwoPi = 2.0 * kPi;
-  constexpr double kFastBound = 2.5 * kPi;
-  if (angle > kPi) {
-    if (angle <= kFastBound) return angle - kTwoPi;
-  } else if (angle > -kPi) {
-    return angle;
-  } else if (angle >= -kFastBound) {
-    return angle + kTwoPi;
-  }
-  // Elsewhere std::remainder gives [−π, π]; −π maps to π so the range is (−π, π].
-  const double r = std::remainder(angle, kTwoPi);
-  return r <= -kPi ? r + kTwoPi : r;
+namespace internal {
+
+double WrapAngleByRemainder(double angle) {
+  // std::remainder gives [−π, π]; −π maps to π so the range is (−π, π].
+  const double r = std::remainder(angle, 2.0 * kPi);
+  return r <= -kPi ? r + 2.0 * kPi : r;
 }
+
+}  // namespace internal
 
 const char* ToString(IkStatus status) {
   switch (status) {

@@ -7,6 +7,7 @@
 /// human-readable reason is formatted on demand by IkResult::reason()).
 
 #include <array>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -116,7 +117,29 @@ class GeometricInverseKinematics {
   GeometricIkOptions options_;
 };
 
-/// Wraps an angle to (−π, π].
-double WrapAngle(double angle);
+namespace internal {
+/// WrapAngle outside [−2.5π, 2.5π]: std::remainder.
+double WrapAngleByRemainder(double angle);
+}  // namespace internal
+
+/// Wraps an angle to (−π, π]. Inline: the controller and the IK block wrap every joint of
+/// every evaluation.
+inline double WrapAngle(double angle) {
+  // Within [−2.5π, 2.5π] (every angle the IK forms), one exact step of 2π: for x in
+  // (π, 2.5π], x − 2π is exact (Sterbenz: 2π/2 ≤ x ≤ 2·2π) and equals std::remainder(x, 2π),
+  // which costs tens of nanoseconds a call (half of the IK's time); likewise x + 2π for x
+  // in [−2.5π, −π], where −π maps to π. The bound keeps the result well inside (−π, π].
+  constexpr double kPi = std::numbers::pi;
+  constexpr double kTwoPi = 2.0 * kPi;
+  constexpr double kFastBound = 2.5 * kPi;
+  if (angle > kPi) {
+    if (angle <= kFastBound) return angle - kTwoPi;
+  } else if (angle > -kPi) {
+    return angle;
+  } else if (angle >= -kFastBound) {
+    return angle + kTwoPi;
+  }
+  return internal::WrapAngleByRemainder(angle);
+}
 
 }  // namespace rled::manipulator
