@@ -113,53 +113,178 @@ struct RledDenseSolver {
 
 RledDenseSolver* RledContent(SUNLinearSolver s) { return static_cast<RledDenseSolver*>(s->content); }
 
+// x[i] −= Σ_s u[s]·c[s][i] for rows i = first..n−1, the m ≤ 4 terms subtracted one by
+// one in the order s = 0, 1, … (each element sees the same operations as with one
+// pass per step): one pass over the rows for up to four elimination steps.
+void SubtractSteps(const double* const* c, const double* u, int m, sunindextype first, sunindextype n,
+                   double* __restrict x) {
+  const double* __restrict c0 = c[0];
+  const double* __restrict c1 = c[1];
+  const double* __restrict c2 = c[2];
+  const double* __restrict c3 = c[3];
+  const double u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3];
+  switch (m) {
+    case 4:
+      for (sunindextype i = first; i < n; ++i) {
+        double xi = x[i];
+        xi -= u0 * c0[i];
+        xi -= u1 * c1[i];
+        xi -= u2 * c2[i];
+        xi -= u3 * c3[i];
+        x[i] = xi;
+      }
+      break;
+    case 3:
+      for (sunindextype i = first; i < n; ++i) {
+        double xi = x[i];
+        xi -= u0 * c0[i];
+        xi -= u1 * c1[i];
+        xi -= u2 * c2[i];
+        x[i] = xi;
+      }
+      break;
+    case 2:
+      for (sunindextype i = first; i < n; ++i) {
+        double xi = x[i];
+        xi -= u0 * c0[i];
+        xi -= u1 * c1[i];
+        x[i] = xi;
+      }
+      break;
+    case 1:
+      for (sunindextype i = first; i < n; ++i) x[i] -= u0 * c0[i];
+      break;
+    default:
+      break;
+  }
+}
+
+// The elimination steps k = 0..k_end−1 of the unit lower L in `a` (L(i,k) = a[k·n + i])
+// on the vector x: for each k in increasing order, x[i] −= x[k]·L(i,k) for i = k+1..n−1
+// (denseGETRS' forward substitution, and, with kSkipZero, denseGETRF's updates of one
+// column, which skip a step whose multiplier x[k] is 0). Four steps at a time: their
+// triangle (rows k+1..k+3) first, then one pass over the rows below for the steps that
+// are not skipped. Every element takes the same subtractions in the same order as
+// step by step, so the bits are the same.
+template <bool kSkipZero>
+void EliminateInPlace(const double* a, sunindextype n, sunindextype k_end, double* __restrict x) {
+  sunindextype k = 0;
+  for (; k + 4 <= k_end; k += 4) {
+    const double* c[4] = {a + k * n, a + (k + 1) * n, a + (k + 2) * n, a + (k + 3) * n};
+    const double u0 = x[k];
+    if (!kSkipZero || u0 != 0.0) {
+      x[k + 1] -= u0 * c[0][k + 1];
+      x[k + 2] -= u0 * c[0][k + 2];
+      x[k + 3] -= u0 * c[0][k + 3];
+    }
+    const double u1 = x[k + 1];
+    if (!kSkipZero || u1 != 0.0) {
+      x[k + 2] -= u1 * c[1][k + 2];
+      x[k + 3] -= u1 * c[1][k + 3];
+    }
+    const double u2 = x[k + 2];
+    if (!kSkipZero || u2 != 0.0) x[k + 3] -= u2 * c[2][k + 3];
+    const double u3 = x[k + 3];
+    if (!kSkipZero || (u0 != 0.0 && u1 != 0.0 && u2 != 0.0 && u3 != 0.0)) {
+      const double u[4] = {u0, u1, u2, u3};
+      SubtractSteps(c, u, 4, k + 4, n, x);
+    } else {  // only the steps with a nonzero multiplier, still in increasing k
+      const double* kept_c[4] = {a, a, a, a};
+      double kept_u[4] = {0.0, 0.0, 0.0, 0.0};
+      int m = 0;
+      const double us[4] = {u0, u1, u2, u3};
+      for (int s = 0; s < 4; ++s) {
+        if (us[s] == 0.0) continue;
+        kept_c[m] = c[s];
+        kept_u[m++] = us[s];
+      }
+      SubtractSteps(kept_c, kept_u, m, k + 4, n, x);
+    }
+  }
+  for (; k < k_end; ++k) {
+    const double u = x[k];
+    if (kSkipZero && u == 0.0) continue;
+    const double* __restrict c = a + k * n;
+    for (sunindextype i = k + 1; i < n; ++i) x[i] -= u * c[i];
+  }
+}
+
 // LU of the n×n column-major `a` in place (unit lower L below the diagonal, U on and
 // above it), with row k swapped with row pivots[k] at step k. Returns 0, or k + 1
 // for a zero pivot at step k (a is then partly factorised), as denseGETRF does.
+// Left-looking: column j takes all its updates (steps 0..j−1, in increasing k, each
+// skipped when its a(k,j) is 0) at once, then its pivot search, swap and scaling.
+// Each element sees denseGETRF's operations in its order: the row swaps are applied
+// to all columns at once, as there, and a step's update of an element depends only on
+// that element, the multiplier in its row and a(k,j), all final by then. On a zero
+// pivot the later columns are brought to denseGETRF's state (updated by the steps
+// before) before returning.
 sunindextype FactorInPlace(double* a, sunindextype n, sunindextype* pivots) {
-  for (sunindextype k = 0; k < n; ++k) {
-    double* col_k = a + k * n;
-    sunindextype l = k;
-    for (sunindextype i = k + 1; i < n; ++i) {
-      if (std::abs(col_k[i]) > std::abs(col_k[l])) l = i;
+  for (sunindextype j = 0; j < n; ++j) {
+    double* __restrict col_j = a + j * n;
+    EliminateInPlace<true>(a, n, j, col_j);
+    sunindextype l = j;
+    for (sunindextype i = j + 1; i < n; ++i) {
+      if (std::abs(col_j[i]) > std::abs(col_j[l])) l = i;
     }
-    pivots[k] = l;
-    if (col_k[l] == 0.0) return k + 1;
-    if (l != k) {
-      for (sunindextype j = 0; j < n; ++j) std::swap(a[j * n + l], a[j * n + k]);
+    pivots[j] = l;
+    if (col_j[l] == 0.0) {
+      for (sunindextype later = j + 1; later < n; ++later) EliminateInPlace<true>(a, n, j, a + later * n);
+      return j + 1;
     }
-    const double mult = 1.0 / col_k[k];
-    for (sunindextype i = k + 1; i < n; ++i) col_k[i] *= mult;
-    // Columns k and j > k are disjoint: tell the compiler, for vectorised updates.
-    const double* __restrict multipliers = col_k;
-    for (sunindextype j = k + 1; j < n; ++j) {
-      double* __restrict col_j = a + j * n;
-      const double a_kj = col_j[k];
-      if (a_kj != 0.0) {
-        for (sunindextype i = k + 1; i < n; ++i) col_j[i] -= a_kj * multipliers[i];
-      }
+    if (l != j) {
+      for (sunindextype c = 0; c < n; ++c) std::swap(a[c * n + l], a[c * n + j]);
     }
+    const double mult = 1.0 / col_j[j];
+    for (sunindextype i = j + 1; i < n; ++i) col_j[i] *= mult;
   }
   return 0;
 }
 
-// Solves L·U·x = P·b in place on b (denseGETRS).
+// Solves L·U·x = P·b in place on b (denseGETRS). Forward and back substitution four
+// steps at a time (EliminateInPlace; the back substitution's blocks likewise: the
+// triangle of steps k..k−3 on rows k−1..k−3, then one pass over the rows above), each
+// element's operations in denseGETRS' order.
 void SolveInPlace(const double* a, sunindextype n, const sunindextype* pivots, double* __restrict b) {
   for (sunindextype k = 0; k < n; ++k) {
     if (pivots[k] != k) std::swap(b[k], b[pivots[k]]);
   }
-  for (sunindextype k = 0; k + 1 < n; ++k) {
-    const double* __restrict col_k = a + k * n;
-    const double bk = b[k];
-    for (sunindextype i = k + 1; i < n; ++i) b[i] -= col_k[i] * bk;
+  EliminateInPlace<false>(a, n, n - 1, b);
+  sunindextype k = n - 1;
+  for (; k >= 3; k -= 4) {
+    const double* __restrict c0 = a + k * n;
+    const double* __restrict c1 = c0 - n;
+    const double* __restrict c2 = c1 - n;
+    const double* __restrict c3 = c2 - n;
+    b[k] /= c0[k];
+    const double u0 = b[k];
+    b[k - 1] -= c0[k - 1] * u0;
+    b[k - 2] -= c0[k - 2] * u0;
+    b[k - 3] -= c0[k - 3] * u0;
+    b[k - 1] /= c1[k - 1];
+    const double u1 = b[k - 1];
+    b[k - 2] -= c1[k - 2] * u1;
+    b[k - 3] -= c1[k - 3] * u1;
+    b[k - 2] /= c2[k - 2];
+    const double u2 = b[k - 2];
+    b[k - 3] -= c2[k - 3] * u2;
+    b[k - 3] /= c3[k - 3];
+    const double u3 = b[k - 3];
+    for (sunindextype i = 0; i < k - 3; ++i) {
+      double bi = b[i];
+      bi -= c0[i] * u0;
+      bi -= c1[i] * u1;
+      bi -= c2[i] * u2;
+      bi -= c3[i] * u3;
+      b[i] = bi;
+    }
   }
-  for (sunindextype k = n - 1; k > 0; --k) {
-    const double* __restrict col_k = a + k * n;
-    b[k] /= col_k[k];
-    const double bk = b[k];
-    for (sunindextype i = 0; i < k; ++i) b[i] -= col_k[i] * bk;
+  for (; k >= 0; --k) {
+    const double* __restrict c = a + k * n;
+    b[k] /= c[k];
+    const double u = b[k];
+    for (sunindextype i = 0; i < k; ++i) b[i] -= c[i] * u;
   }
-  b[0] /= a[0];
 }
 
 // The solver's operations (internal linkage, like CvodeCallbacks' functions).

@@ -1,9 +1,12 @@
 #include "rled/framework/integrators/cvode_integrator.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -649,6 +652,60 @@ TEST(CvodeIntegratorTest, LinearSolversGiveTheSameTrajectoryOnALargerStiffSystem
                                 }
                               });
   ExpectSameTrajectories(system, {.relative_tolerance = 1e-7, .absolute_tolerance = 1e-9}, 10.0);
+}
+
+// rled's LU (kRled) factors and solves bit for bit as SUNLinSol_Dense: the same
+// trajectory, to the last bit, on random damped mass–spring systems of every size
+// n = 1..40 (q' = v, v' = −K q − C v + sin(t), and for odd n one more state
+// y' = −y + q₀), with the exact Jacobian. M = I − γJ then has the zero blocks and the
+// identity of an arm's model (zero multipliers, which denseGETRF skips) and, with
+// K's rows scaled over three decades, off-diagonal pivots.
+TEST(CvodeIntegratorTest, RledLinearSolverGivesBitwiseSundialsDenseTrajectoriesForSizes1To40) {
+  std::mt19937 random(20240611);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int n = 1; n <= 40; ++n) {
+    SCOPED_TRACE("n = " + std::to_string(n));
+    const int nq = n / 2;
+    Eigen::MatrixXd b(nq, nq);
+    for (int i = 0; i < nq; ++i) {
+      const double row_scale = std::pow(10.0, 1.5 * (uniform(random) + 1.0));
+      for (int j = 0; j < nq; ++j) b(i, j) = uniform(random) < -0.4 ? 0.0 : row_scale * uniform(random);
+    }
+    const Eigen::MatrixXd k = b * b.transpose() + Eigen::MatrixXd::Identity(nq, nq);
+    const Eigen::MatrixXd c = 0.01 * k + Eigen::MatrixXd::Identity(nq, nq);
+    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(n, n);
+    jacobian.block(0, nq, nq, nq).setIdentity();
+    jacobian.block(nq, 0, nq, nq) = -k;
+    jacobian.block(nq, nq, nq, nq) = -c;
+    if (n % 2 == 1) {
+      jacobian(n - 1, n - 1) = -1.0;
+      if (nq > 0) jacobian(n - 1, 0) = 1.0;
+    }
+    Eigen::VectorXd x0(n);
+    for (int i = 0; i < n; ++i) x0[i] = uniform(random);
+    test::FunctionSystem system(x0, [jacobian, nq](double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                   Eigen::Ref<Eigen::VectorXd> xdot) {
+      xdot.noalias() = jacobian * x;
+      xdot.segment(nq, nq).array() += std::sin(t);
+    });
+    CvodeOptions options{.relative_tolerance = 1e-8, .absolute_tolerance = 1e-10};
+    options.jacobian = [jacobian](double, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::MatrixXd> j) {
+      j = jacobian;
+    };
+    const Trajectory rled = RunWith(system, options, LinearSolver::kRled, 2.0);
+    const Trajectory sundials = RunWith(system, options, LinearSolver::kSundialsDense, 2.0);
+    EXPECT_EQ(rled.statistics.steps, sundials.statistics.steps);
+    EXPECT_EQ(rled.setups, sundials.setups);
+    EXPECT_GT(rled.setups, 5);
+    ASSERT_EQ(rled.times.size(), sundials.times.size());
+    for (std::size_t s = 0; s < rled.times.size(); ++s) {
+      ASSERT_EQ(rled.times[s], sundials.times[s]) << "step " << s;
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(rled.states[s][i]), std::bit_cast<std::uint64_t>(sundials.states[s][i]))
+            << "step " << s << ", state " << i;
+      }
+    }
+  }
 }
 
 // A singular Newton matrix M = I − γJ (a zero pivot) is a recoverable failure with
