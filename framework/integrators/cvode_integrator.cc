@@ -423,6 +423,44 @@ void RledAddConst(N_Vector x, sunrealtype b, N_Vector z) {
   Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(z), n) = Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(x), n) + b;
 }
 
+// The fused operations CVODE calls for its prediction and corrections, z = Σ c_i X_i
+// (N_VLinearCombination) and Z_i = a_i x + Y_i (N_VScaleAddMulti). Debian's serial
+// vectors leave them unset, so SUNDIALS' generic wrappers (unoptimised) call N_VScale and
+// N_VLinearSum once per term: these do the same calls' arithmetic, term by term in the
+// same order (z = c_0 X_0, then z += c_i X_i; Z_i = a_i x + Y_i), without the wrapper and
+// the per-call set-up. Where an output aliases an input that a later term reads, the
+// wrappers' sequence of calls is kept as it is.
+int RledLinearCombination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
+  bool aliased = false;
+  for (int i = 1; i < nvec; ++i) aliased = aliased || X[i] == z;
+  if (aliased) {
+    RledScale(c[0], X[0], z);
+    for (int i = 1; i < nvec; ++i) RledLinearSum(c[i], X[i], 1.0, z, z);
+    return 0;
+  }
+  const Eigen::Index n = NV_LENGTH_S(z);
+  Eigen::Map<Eigen::ArrayXd> zv(NV_DATA_S(z), n);
+  zv = c[0] * Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(X[0]), n);
+  // z + c x, as N_VLinearSum(c, x, 1, z, z) computes it for every c (c = ±1 give the
+  // same bits as its special cases x + z and z − x).
+  for (int i = 1; i < nvec; ++i) zv += c[i] * Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(X[i]), n);
+  return 0;
+}
+int RledScaleAddMulti(int nvec, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+  bool aliased = false;
+  for (int i = 0; i < nvec; ++i) aliased = aliased || Z[i] == x;
+  const Eigen::Index n = NV_LENGTH_S(x);
+  for (int i = 0; i < nvec; ++i) {
+    if (aliased) {
+      RledLinearSum(a[i], x, 1.0, Y[i], Z[i]);
+    } else {
+      Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(Z[i]), n) =
+          a[i] * Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(x), n) + Eigen::Map<const Eigen::ArrayXd>(NV_DATA_S(Y[i]), n);
+    }
+  }
+  return 0;
+}
+
 void UseRledVectorOperations(N_Vector v) {
   v->ops->nvlinearsum = RledLinearSum;
   v->ops->nvscale = RledScale;
@@ -432,6 +470,8 @@ void UseRledVectorOperations(N_Vector v) {
   v->ops->nvabs = RledAbs;
   v->ops->nvinv = RledInv;
   v->ops->nvaddconst = RledAddConst;
+  v->ops->nvlinearcombination = RledLinearCombination;
+  v->ops->nvscaleaddmulti = RledScaleAddMulti;
 }
 
 // CVODE's Newton matrix M = I − γJ is rebuilt from its saved J at every setup:

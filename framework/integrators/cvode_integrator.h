@@ -88,8 +88,10 @@ struct CvodeOptions {
   ///    (N_VScale), the error weights' z = c, |x|, 1/x, x + b (N_VConst, N_VAbs,
   ///    N_VInv, N_VAddConst) and the weighted RMS norm (N_VWrmsNorm,
   ///    N_VWSqrSumLocal: summed in SUNDIALS' sequential order, not vectorised, which
-  ///    would change the bits); with kBdf also the dense Newton matrix's copy and
-  ///    M ← c M + I (SUNMatCopy, SUNMatScaleAddI).
+  ///    would change the bits), the fused z = Σ c_i X_i and Z_i = a_i x + Y_i
+  ///    (N_VLinearCombination, N_VScaleAddMulti: SUNDIALS' generic fallback's terms in
+  ///    its order); with kBdf also the dense Newton matrix's copy and M ← c M + I
+  ///    (SUNMatCopy, SUNMatScaleAddI).
   ///  - kSundials: all of SUNDIALS' own. Kept to cross-check kRled.
   enum class VectorOperations { kRled, kSundials } vector_operations = VectorOperations::kRled;
 };
