@@ -85,17 +85,14 @@ const JointVectord& ArmDynamics::EvalAcceleration(const Context& context) const 
   const auto x = context.get_continuous_state();
   // MODEL.md §2: q̈ = M⁻¹ (τ − C q̇ − g − D q̇ − w_R); ForwardDynamics solves
   // M q̈ = τ' − C q̇ − g − D q̇ for τ' = τ − w_R.
-  const Eigen::VectorXd& tau = get_input_port(0).Eval(context);
-  const Eigen::VectorXd& w_R = get_input_port(1).Eval(context);
+  JointVectord tau_net = get_input_port(0).Eval(context) - get_input_port(1).Eval(context);
   // One evaluation of the diagram asks twice (the qddot output for the controller, the
-  // derivatives): q̈ is a function of (q, q̇, τ, w_R) only, so the second is served from
-  // the record when those are the same.
-  if (cache.valid && SameValues(cache.x.data(), x.data(), 2 * n) && SameValues(cache.tau.data(), tau.data(), n) &&
-      SameValues(cache.w_R.data(), w_R.data(), n)) {
+  // derivatives): q̈ is a function of (q, q̇, τ') only, so the second is served from the
+  // record when those are the same.
+  if (cache.valid && SameValues(cache.x.data(), x.data(), 2 * n) && SameValues(cache.tau_net.data(), tau_net.data(), n)) {
     return cache.qddot;
   }
   cache.valid = false;
-  const JointVectord tau_net = tau - w_R;
   try {
     cache.qddot = ForwardDynamics(chain_, cache.ws, x.head(n), x.tail(n), tau_net, options_.friction);
   } catch (const std::exception& e) {
@@ -106,8 +103,7 @@ const JointVectord& ArmDynamics::EvalAcceleration(const Context& context) const 
                           context.get_time(), GetPath());
   }
   cache.x = x;
-  cache.tau = tau;
-  cache.w_R = w_R;
+  cache.tau_net = tau_net;
   cache.valid = true;
   return cache.qddot;
 }

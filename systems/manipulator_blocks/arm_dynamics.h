@@ -88,7 +88,7 @@ class ArmDynamics final : public LeafSystem {
     Workspace<double> ws;
     bool valid = false;
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxJoints, 1> x;
-    JointVectord tau, w_R;  ///< the inputs q̈ was computed for
+    JointVectord tau_net;  ///< τ − w_R, which q̈ was computed for
     JointVectord qddot;
   };
 
