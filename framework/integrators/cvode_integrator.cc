@@ -331,51 +331,55 @@ int RledFree(SUNLinearSolver s) {
 
 // z = a x + b y for CVODE's serial vectors: N_VLinearSum_Serial (SUNDIALS 6.4,
 // nvector_serial.c) case for case, so every element is computed by the same
-// operations and the result is bit for bit SUNDIALS', but as contiguous Eigen
-// expressions that the compiler vectorises (SUNDIALS' Debian build runs them one
-// element at a time: ~430 instructions per call for n = 19, 6 % of a paper run).
+// operations and the result is bit for bit SUNDIALS', but as contiguous loops that the
+// compiler vectorises (SUNDIALS' Debian build runs them one element at a time through
+// the stack: ~430 instructions per call for n = 19, 6 % of a paper run).
 void RledLinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
-  const Eigen::Index n = NV_LENGTH_S(x);
-  Eigen::Map<Eigen::ArrayXd> xv(NV_DATA_S(x), n), yv(NV_DATA_S(y), n), zv(NV_DATA_S(z), n);
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype* xd = NV_DATA_S(x);
+  const sunrealtype* yd = NV_DATA_S(y);
+  sunrealtype* zd = NV_DATA_S(z);
   constexpr sunrealtype one = 1.0;
+  // Plain loops (z may alias x or y: each element is read before it is written): for 19
+  // elements Eigen's dynamic-size maps cost more in set-up than the arithmetic.
   // y ← a x + y and x ← b y + x (BLAS axpy), each with its own ±1 cases.
-  auto axpy = [](sunrealtype c, Eigen::Map<Eigen::ArrayXd>& from, Eigen::Map<Eigen::ArrayXd>& to) {
+  auto axpy = [n](sunrealtype c, const sunrealtype* from, sunrealtype* to) {
     if (c == one) {
-      to += from;
+      for (sunindextype i = 0; i < n; ++i) to[i] += from[i];
     } else if (c == -one) {
-      to -= from;
+      for (sunindextype i = 0; i < n; ++i) to[i] -= from[i];
     } else {
-      to += c * from;
+      for (sunindextype i = 0; i < n; ++i) to[i] += c * from[i];
     }
   };
-  if (b == one && z == y) return axpy(a, xv, yv);
-  if (a == one && z == x) return axpy(b, yv, xv);
+  if (b == one && z == y) return axpy(a, xd, zd);
+  if (a == one && z == x) return axpy(b, yd, zd);
   if (a == one && b == one) {
-    zv = xv + yv;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
   } else if ((a == one && b == -one) || (a == -one && b == one)) {
     if (a == one) {
-      zv = xv - yv;
+      for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] - yd[i];
     } else {
-      zv = yv - xv;
+      for (sunindextype i = 0; i < n; ++i) zd[i] = yd[i] - xd[i];
     }
   } else if (a == one || b == one) {  // z = c v1 + v2
     if (a == one) {
-      zv = b * yv + xv;
+      for (sunindextype i = 0; i < n; ++i) zd[i] = b * yd[i] + xd[i];
     } else {
-      zv = a * xv + yv;
+      for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + yd[i];
     }
   } else if (a == -one || b == -one) {  // z = c v1 − v2
     if (a == -one) {
-      zv = b * yv - xv;
+      for (sunindextype i = 0; i < n; ++i) zd[i] = b * yd[i] - xd[i];
     } else {
-      zv = a * xv - yv;
+      for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] - yd[i];
     }
   } else if (a == b) {
-    zv = a * (xv + yv);
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
   } else if (a == -b) {
-    zv = a * (xv - yv);
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
   } else {
-    zv = a * xv + b * yv;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
   }
 }
 
