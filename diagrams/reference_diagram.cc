@@ -89,6 +89,41 @@ manipulator::Chain MakeRobot(const Scenario& scenario) {
   return manipulator::paper_arm::MakeChain();
 }
 
+manipulator::Chain MakePlantRobot(const Scenario& scenario) {
+  const manipulator::Chain model = MakeRobot(scenario);
+  const Eigen::VectorXd& scale = scenario.plant.link_mass_scale;
+  if (scale.size() != model.num_joints()) {
+    throw std::invalid_argument("scenario: plant.link_mass_scale has " + std::to_string(scale.size()) +
+                                " entries; the robot has " + std::to_string(model.num_joints()) + " links");
+  }
+  if (scale.isOnes(0.0)) return model;
+  std::vector<manipulator::Segment> segments = model.segments();
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    manipulator::LinkInertia& inertia = segments[i].link.inertia;
+    const double factor = scale[static_cast<Eigen::Index>(i)];
+    inertia.mass *= factor;
+    inertia.inertia_about_com *= factor;
+  }
+  return manipulator::Chain(model.name(), std::move(segments), model.tool_in_last_link(), model.gravity());
+}
+
+actuators::DcMotorParameters PlantMotors(const Scenario& scenario) {
+  actuators::DcMotorParameters plant = scenario.motors;
+  const PlantSpec& p = scenario.plant;
+  const Eigen::Index n = plant.R.size();
+  for (const auto& [name, factor] : {std::pair{"motor_R_scale", &p.motor_R_scale}, std::pair{"motor_L_scale", &p.motor_L_scale},
+                                     std::pair{"motor_K_t_scale", &p.motor_K_t_scale}}) {
+    if (factor->size() != n) {
+      throw std::invalid_argument(std::string("scenario: plant.") + name + " has " + std::to_string(factor->size()) +
+                                  " entries; the motors have " + std::to_string(n));
+    }
+  }
+  plant.R = plant.R.cwiseProduct(p.motor_R_scale);
+  plant.L = plant.L.cwiseProduct(p.motor_L_scale);
+  plant.K_t = plant.K_t.cwiseProduct(p.motor_K_t_scale);
+  return plant;
+}
+
 manipulator::Vector6d InitialJointAngles(const Scenario& scenario) {
   if (scenario.initial.q) return *scenario.initial.q;
   const trajectories::OperationalTrajectory trajectory = MakeTrajectory(scenario);
@@ -139,11 +174,13 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario,
   auto* const trajectory = desired.trajectory;
   auto* const ik = desired.inverse_kinematics;
 
-  // Plant (MODEL.md §2): motors and arm.
-  auto* motors = builder.AddSystem<actuators::DcMotors>("motors", scenario.motors, scenario.initial.current);
+  // Plant (MODEL.md §2): motors and arm, with the scenario's plant factors (the
+  // controller below keeps the nominal `motors` and `chain`).
+  auto* motors = builder.AddSystem<actuators::DcMotors>("motors", PlantMotors(scenario), scenario.initial.current);
   manipulator::ArmDynamicsOptions arm_options;
   arm_options.max_joint_speed = scenario.max_joint_speed;
-  auto* arm = builder.AddSystem<manipulator::ArmDynamics>("arm", chain, out.initial_q, scenario.initial.qdot,
+  auto* arm = builder.AddSystem<manipulator::ArmDynamics>("arm", MakePlantRobot(scenario), out.initial_q,
+                                                          scenario.initial.qdot,
                                                           arm_options);
   const OutputPort& w_R = AddDisturbance(builder, "w_R", scenario.arm_disturbance);
   const OutputPort& w_A = AddDisturbance(builder, "w_A", scenario.motor_disturbance);

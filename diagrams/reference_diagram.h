@@ -60,8 +60,17 @@ struct ReferenceDiagram {
   manipulator::Vector6d initial_q = manipulator::Vector6d::Zero();
 };
 
-/// The arm of the scenario (only the paper's now: paper_arm::MakeChain()).
+/// The arm of the scenario (only the paper's now: paper_arm::MakeChain()): the model the
+/// controller and the IK block are given.
 manipulator::Chain MakeRobot(const Scenario& scenario);
+
+/// The simulated arm: MakeRobot with each link's mass and rotational inertia times
+/// `plant.link_mass_scale` (the "arm" block's chain).
+manipulator::Chain MakePlantRobot(const Scenario& scenario);
+
+/// The simulated motors: `motors` with R, L, K_t times `plant`'s factors (the "motors"
+/// block's parameters; the controller keeps `motors`).
+actuators::DcMotorParameters PlantMotors(const Scenario& scenario);
 
 /// q(0) of MODEL.md §4: the scenario's, or IK solution `ik_solution` of the trajectory's
 /// initial pose (std::invalid_argument when it does not exist).

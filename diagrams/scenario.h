@@ -67,6 +67,19 @@ struct PidSpec {
   bool back_emf_feedforward = true;                          ///< adds K_v q̇_d
 };
 
+/// How the simulated plant differs from the model the controller is given (`plant:`),
+/// per joint, as factors on `motors` and the robot's links: the controller (and IK) keep
+/// the nominal values, the motors block and the arm get the scaled ones. All ones: the
+/// plant is the model (MODEL.md §4). Robust tuning perturbs these (docs/tuning.md).
+struct PlantSpec {
+  Eigen::VectorXd motor_R_scale = Eigen::VectorXd::Ones(6);    ///< on motors.R
+  Eigen::VectorXd motor_L_scale = Eigen::VectorXd::Ones(6);    ///< on motors.L
+  Eigen::VectorXd motor_K_t_scale = Eigen::VectorXd::Ones(6);  ///< on motors.K_t
+  /// On each link's mass and rotational inertia (its centre of mass stays): M(q) and g(q)
+  /// of the simulated arm.
+  Eigen::VectorXd link_mass_scale = Eigen::VectorXd::Ones(6);
+};
+
 /// What a run writes (apps/simulate_command.h).
 struct OutputSpec {
   std::string directory = "out";
@@ -76,7 +89,9 @@ struct OutputSpec {
 struct Scenario {
   std::string name = "paper";
   RobotSpec robot;
+  /// The motors, as the controller knows them and (times `plant`'s factors) as simulated.
   actuators::DcMotorParameters motors = actuators::PaperMotorParameters();
+  PlantSpec plant;
   DisturbanceSpec arm_disturbance;    ///< w_R
   DisturbanceSpec motor_disturbance;  ///< w_A
   TrajectorySpec trajectory;

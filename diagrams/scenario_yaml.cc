@@ -108,6 +108,12 @@ void VisitScenario(V& v, Scenario& s) {
   v.Value("name", s.name);
   v.Group("robot", [&] { v.Choice("model", s.robot.model, {"paper"}); });
   v.Group("motors", [&] { v.Motors(s.motors); });
+  v.Group("plant", [&] {
+    v.Value("motor_R_scale", s.plant.motor_R_scale, Sized(Positive(), 6));
+    v.Value("motor_L_scale", s.plant.motor_L_scale, Sized(Positive(), 6));
+    v.Value("motor_K_t_scale", s.plant.motor_K_t_scale, Sized(Positive(), 6));
+    v.Value("link_mass_scale", s.plant.link_mass_scale, Sized(Positive(), 6));
+  });
   v.Group("disturbances", [&] {
     v.Group("w_R", [&] { VisitDisturbance(v, s.arm_disturbance); });
     v.Group("w_A", [&] { VisitDisturbance(v, s.motor_disturbance); });

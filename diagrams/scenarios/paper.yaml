@@ -14,6 +14,12 @@ motors:                   # MODEL.md §2's table, one entry per joint [paper]
   K_v_per_rpm: [3.8, 3.8, 1.7, 0.34, 0.34, 0.34]         # V/rpm (or K_v in V·s/rad)
   V_max: [100, 100, 100, 24, 24, 24]                     # V, reported against, not enforced
 
+plant:                    # factors on the simulated plant only; the controller keeps the model above
+  motor_R_scale: [1, 1, 1, 1, 1, 1]
+  motor_L_scale: [1, 1, 1, 1, 1, 1]
+  motor_K_t_scale: [1, 1, 1, 1, 1, 1]
+  link_mass_scale: [1, 1, 1, 1, 1, 1]   # each link's mass and rotational inertia
+
 disturbances:             # MODEL.md §4 [paper]: amplitude ⊙ sin(frequency · t)
   w_R:                    # joint torque, N·m
     amplitude: [1, 1, 1, 1, 1, 1]

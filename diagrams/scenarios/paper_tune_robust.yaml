@@ -1,5 +1,6 @@
-# Robust tuning (docs/tuning.md): the paper's scenario, the cost averaged over perturbed
-# plants (motor R, L, K_t ±20 %, larger disturbances, band-limited noise with two seeds).
+# Robust tuning (docs/tuning.md): the paper's scenario, the worst cost over perturbed
+# plants (link masses and motor R, L, K_t ±20 % in the simulated plant only, the
+# controller keeping the nominal model; larger disturbances with band-limited noise).
 #   build/release/apps/rled tune diagrams/scenarios/paper_tune_robust.yaml --out out/tune_robust
 name: paper
 
@@ -18,10 +19,12 @@ tuning:
     aggregate: worst      # the worst plant's cost; constraints are always worst case
     plants:
       - name: nominal
-      - name: weak_motors
-        scale: {motors.R: 1.2, motors.L: 1.2, motors.K_t: 0.8}
-      - name: strong_motors
-        scale: {motors.R: 0.8, motors.L: 0.8, motors.K_t: 1.2}
+      - name: heavy_arm_weak_motors
+        scale: {plant.link_mass_scale: 1.2, plant.motor_R_scale: 1.2, plant.motor_L_scale: 1.2,
+                plant.motor_K_t_scale: 0.8}
+      - name: light_arm_strong_motors
+        scale: {plant.link_mass_scale: 0.8, plant.motor_R_scale: 0.8, plant.motor_L_scale: 0.8,
+                plant.motor_K_t_scale: 1.2}
       - name: noisy
         scale: {disturbances.w_R.amplitude: 2, disturbances.w_A.amplitude: 2}
         set: {disturbances.w_R.noise.enabled: true, disturbances.w_R.noise.rms: [0.5, 0.5, 0.5, 0.2, 0.2, 0.2],

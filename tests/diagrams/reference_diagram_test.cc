@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rled/systems/manipulator/crba.h"
 #include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/gravity.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/workspace.h"
 
@@ -81,6 +83,48 @@ TEST(ReferenceDiagramTest, BaselineControllersReplaceTheAsmcBlock) {
 
   const ReferenceDiagram asmc = BuildReferenceDiagram(PaperScenario());
   EXPECT_EQ(asmc.voltage_controller, asmc.controller);
+}
+
+TEST(ReferenceDiagramTest, PlantFactorsReachThePlantAndLeaveTheControllersModel) {
+  Scenario s = PaperScenario();
+  s.plant.motor_R_scale << 1.2, 1.2, 1.2, 0.8, 0.8, 0.8;
+  s.plant.motor_L_scale.setConstant(1.1);
+  s.plant.motor_K_t_scale.setConstant(0.9);
+  s.plant.link_mass_scale << 1.2, 1.2, 1.2, 1.2, 1.2, 0.8;
+  const ReferenceDiagram built = BuildReferenceDiagram(s);
+  const actuators::DcMotorParameters& simulated = built.motors->parameters();
+  const actuators::DcMotorParameters& nominal = built.controller->nominal_motors();
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_EQ(simulated.R[j], s.motors.R[j] * s.plant.motor_R_scale[j]);
+    EXPECT_EQ(simulated.L[j], s.motors.L[j] * 1.1);
+    EXPECT_EQ(simulated.K_t[j], s.motors.K_t[j] * 0.9);
+    EXPECT_EQ(simulated.K_v[j], s.motors.K_v[j]);
+    EXPECT_EQ(nominal.R[j], s.motors.R[j]);
+    EXPECT_EQ(nominal.K_t[j], s.motors.K_t[j]);
+  }
+  // M(q) and g(q) are linear in the link inertias: the simulated arm's, rotor inertias
+  // taken off M's diagonal, are the model's times the factor (one factor for every link,
+  // so that whole matrices compare).
+  s.plant.link_mass_scale.setConstant(1.2);
+  const manipulator::Chain model = MakeRobot(s), plant = MakePlantRobot(s);
+  manipulator::Workspace<double> model_ws(model), plant_ws(plant);
+  const manipulator::Vector6d q(0.3, -0.7, 1.1, 0.4, -0.9, 2.0);
+  const manipulator::JointMatrixd rotors = model.rotor_inertias().asDiagonal();
+  const manipulator::JointMatrixd M_model = manipulator::Crba(model, model_ws, q) - rotors;
+  const manipulator::JointMatrixd M_plant = manipulator::Crba(plant, plant_ws, q) - rotors;
+  EXPECT_LT((M_plant - 1.2 * M_model).cwiseAbs().maxCoeff(), 1e-12 * M_model.cwiseAbs().maxCoeff());
+  const manipulator::JointVectord g_model = manipulator::GravityTorques(model, model_ws, q);
+  const manipulator::JointVectord g_plant = manipulator::GravityTorques(plant, plant_ws, q);
+  EXPECT_LT((g_plant - 1.2 * g_model).cwiseAbs().maxCoeff(), 1e-12 * g_model.cwiseAbs().maxCoeff());
+  EXPECT_EQ(built.controller->nominal_model().link(0).inertia.mass, model.link(0).inertia.mass);
+  EXPECT_EQ(built.arm->chain().link(0).inertia.mass, 1.2 * model.link(0).inertia.mass);
+}
+
+TEST(ReferenceDiagramTest, NonPositivePlantFactorIsRejectedNamingTheKey) {
+  Scenario s = PaperScenario();
+  s.plant.link_mass_scale[2] = 0.0;
+  EXPECT_THAT([&] { BuildReferenceDiagram(s); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("plant.link_mass_scale")));
 }
 
 TEST(ReferenceDiagramTest, BadScenarioIsRejected) {

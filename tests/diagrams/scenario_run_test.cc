@@ -251,6 +251,21 @@ TEST(ScenarioRunTest, EveryControllerModelRuns) {
   }
 }
 
+TEST(ScenarioRunTest, AMismatchedPlantRaisesTheAdaptiveGainAndStillReachesTheLayer) {
+  // Heavier links and weaker motors than the controller's model: a larger uncertainty,
+  // which the adaptation (52) meets with a larger β̂ (by 1.4 %: β̂ is set mostly by the
+  // reaching phase from rest); the loop still reaches the layer and stays in it.
+  Scenario mismatched = PaperScenario();
+  mismatched.plant.link_mass_scale.setConstant(1.2);
+  mismatched.plant.motor_K_t_scale.setConstant(0.8);
+  const ScenarioResult nominal = ShortRun(PaperScenario(), 1.0), r = ShortRun(mismatched, 1.0);
+  PrintSummary(r.summary);
+  EXPECT_TRUE(r.timeseries.data().allFinite());
+  EXPECT_GT(r.summary.beta_hat_final, 1.01 * nominal.summary.beta_hat_final);
+  EXPECT_TRUE(std::isfinite(r.summary.reaching_time_s));
+  EXPECT_LT(r.summary.max_s_inf_after_reaching, mismatched.controller.phi * 1.0001);
+}
+
 TEST(ScenarioRunTest, InputMatrixErrorAmplitudeAndFrequencyReachTheController) {
   Scenario exact = PaperScenario();
   exact.controller.input_matrix_error_amplitude = 0.0;

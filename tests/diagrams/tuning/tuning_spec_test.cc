@@ -99,6 +99,18 @@ TEST(TuningSpecTest, ShippedExamplesParse) {
   }
 }
 
+TEST(TuningSpecTest, RobustPlantsPerturbThePlantFactorsAndKeepTheModel) {
+  const TuningProblem p = LoadTuningFile(std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios/paper_tune_robust.yaml");
+  ASSERT_GE(p.spec.robust.plants.size(), 3u);
+  const diagrams::Scenario heavy = ApplyPlant(p.scenario, p.spec.robust.plants[1]);
+  EXPECT_EQ(heavy.plant.link_mass_scale, Eigen::VectorXd::Constant(6, 1.2));
+  EXPECT_EQ(heavy.plant.motor_R_scale, Eigen::VectorXd::Constant(6, 1.2));
+  EXPECT_EQ(heavy.plant.motor_K_t_scale, Eigen::VectorXd::Constant(6, 0.8));
+  // The controller's model: the scenario's motors, unchanged.
+  EXPECT_EQ(heavy.motors.R, p.scenario.motors.R);
+  EXPECT_EQ(heavy.motors.K_t, p.scenario.motors.K_t);
+}
+
 TEST(TuningSpecTest, PlainScenarioFilesStillRejectTheSection) {
   EXPECT_THROW(diagrams::ParseScenarioYaml("tuning: {}\n", "s.yaml"), std::invalid_argument);
 }
