@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <memory>
 #include <string>
 
@@ -147,11 +146,6 @@ BENCHMARK_CAPTURE(BM_ReferenceScenario, bdf_1e_8_dense, "cvode-bdf", 1e-8, 1e-11
 // of it), at times moving by 1 µs per evaluation so that no per-context record serves
 // a repeated time. Law (55) without jerk: pose, twist and acceleration, J and J̇. Law (51)
 // with jerk: also the operational jerk, J̈ and q⃛_d. Counter "ns_per_eval" (thread CPU).
-std::map<bool, double>& ControllerCosts() {
-  static std::map<bool, double> costs;  // only this benchmark's thread writes it
-  return costs;
-}
-
 std::unique_ptr<Diagram> BuildControllerWithReference(const diagrams::Scenario& scenario) {
   const manipulator::Chain chain = diagrams::MakeRobot(scenario);
   const manipulator::Vector6d q0 = diagrams::InitialJointAngles(scenario);
@@ -173,34 +167,63 @@ std::unique_ptr<Diagram> BuildControllerWithReference(const diagrams::Scenario& 
   return builder.Build();
 }
 
-void BM_ControllerEvaluation(benchmark::State& state) {
-  const bool with_jerk = state.range(0) != 0;
-  diagrams::Scenario scenario = diagrams::PaperScenario();
-  scenario.controller.use_reference_jerk = with_jerk;
-  if (with_jerk) scenario.controller.law = controllers::SlidingModeLaw::kAsmcBoundaryLayer;
-  const std::unique_ptr<Diagram> diagram = BuildControllerWithReference(scenario);
-  auto context = diagram->CreateDefaultContext();
-  const OutputPort& v_port = diagram->get_output_port(0);
-  Eigen::VectorXd v(v_port.size());
+// The controller with the reference it needs, (55) without jerk or (51) with it.
+struct ControllerUnderTest {
+  explicit ControllerUnderTest(bool with_jerk) {
+    diagrams::Scenario scenario = diagrams::PaperScenario();
+    scenario.controller.use_reference_jerk = with_jerk;
+    if (with_jerk) scenario.controller.law = controllers::SlidingModeLaw::kAsmcBoundaryLayer;
+    diagram = BuildControllerWithReference(scenario);
+    context = diagram->CreateDefaultContext();
+    v.resize(diagram->get_output_port(0).size());
+  }
+  // One evaluation at a new time (so that the reference is computed anew).
+  void Evaluate() {
+    t += 1e-6;
+    context->SetTime(t);
+    diagram->get_output_port(0).Calc(*context, v);
+    benchmark::DoNotOptimize(v.data());
+  }
+  std::unique_ptr<Diagram> diagram;
+  std::unique_ptr<Context> context;
+  Eigen::VectorXd v;
   double t = 1.0;
+};
+
+void BM_ControllerEvaluation(benchmark::State& state) {
+  ControllerUnderTest controller(state.range(0) != 0);
   const double t0 = ThreadCpuSeconds();
   long n = 0;
   for (auto _ : state) {
-    t += 1e-6;
-    context->SetTime(t);
-    v_port.Calc(*context, v);
-    benchmark::DoNotOptimize(v.data());
+    controller.Evaluate();
     ++n;
   }
-  const double ns = 1e9 * (ThreadCpuSeconds() - t0) / static_cast<double>(n);
-  state.counters["ns_per_eval"] = ns;
-  ControllerCosts()[with_jerk] = ns;
-  if (ControllerCosts().size() == 2) {
-    // The paper's claim: (55) is cheaper than (51); > 1 confirms it.
-    state.counters["jerk_over_jerk_free"] = ControllerCosts()[true] / ControllerCosts()[false];
-  }
+  state.counters["ns_per_eval"] = 1e9 * (ThreadCpuSeconds() - t0) / static_cast<double>(n);
 }
 BENCHMARK(BM_ControllerEvaluation)->Arg(0)->Arg(1)->ArgName("with_jerk");
+
+// The paper's claim, (55) cheaper than (51), as a ratio measured in one run: blocks of
+// 2,000 evaluations of each law alternate (about 3 ms each), so that the host's speed,
+// which drifts by 2× within minutes on this shared VM, is the same for both.
+void BM_ControllerJerkOverJerkFree(benchmark::State& state) {
+  ControllerUnderTest jerk_free(false), with_jerk(true);
+  constexpr int kBlock = 2000;
+  double seconds[2] = {0.0, 0.0};
+  for (auto _ : state) {
+    for (int law = 0; law < 2; ++law) {
+      ControllerUnderTest& controller = law == 0 ? jerk_free : with_jerk;
+      const double t0 = ThreadCpuSeconds();
+      for (int k = 0; k < kBlock; ++k) controller.Evaluate();
+      seconds[law] += ThreadCpuSeconds() - t0;
+    }
+  }
+  const double blocks = static_cast<double>(state.iterations()) * kBlock;
+  state.counters["jerk_free_ns"] = 1e9 * seconds[0] / blocks;
+  state.counters["with_jerk_ns"] = 1e9 * seconds[1] / blocks;
+  // > 1 confirms the claim.
+  state.counters["jerk_over_jerk_free"] = seconds[1] / seconds[0];
+}
+BENCHMARK(BM_ControllerJerkOverJerkFree);
 
 }  // namespace
 }  // namespace rled
