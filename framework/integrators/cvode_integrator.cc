@@ -113,49 +113,28 @@ struct RledDenseSolver {
 
 RledDenseSolver* RledContent(SUNLinearSolver s) { return static_cast<RledDenseSolver*>(s->content); }
 
-// x[i] −= Σ_s u[s]·c[s][i] for rows i = first..n−1, the m ≤ 4 terms subtracted one by
+// x[i] −= Σ_s u[s]·c[s][i] for rows i = first..n−1, the M ≤ 4 terms subtracted one by
 // one in the order s = 0, 1, … (each element sees the same operations as with one
-// pass per step): one pass over the rows for up to four elimination steps.
+// pass per step): one pass over the rows for up to four elimination steps. M is a
+// template parameter so that the inner sum is unrolled.
+template <int M>
+void SubtractStepsOf(const double* const* c, const double* u, sunindextype first, sunindextype n,
+                     double* __restrict x) {
+  for (sunindextype i = first; i < n; ++i) {
+    double xi = x[i];
+    for (int s = 0; s < M; ++s) xi -= u[s] * c[s][i];
+    x[i] = xi;
+  }
+}
+
 void SubtractSteps(const double* const* c, const double* u, int m, sunindextype first, sunindextype n,
                    double* __restrict x) {
-  const double* __restrict c0 = c[0];
-  const double* __restrict c1 = c[1];
-  const double* __restrict c2 = c[2];
-  const double* __restrict c3 = c[3];
-  const double u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3];
   switch (m) {
-    case 4:
-      for (sunindextype i = first; i < n; ++i) {
-        double xi = x[i];
-        xi -= u0 * c0[i];
-        xi -= u1 * c1[i];
-        xi -= u2 * c2[i];
-        xi -= u3 * c3[i];
-        x[i] = xi;
-      }
-      break;
-    case 3:
-      for (sunindextype i = first; i < n; ++i) {
-        double xi = x[i];
-        xi -= u0 * c0[i];
-        xi -= u1 * c1[i];
-        xi -= u2 * c2[i];
-        x[i] = xi;
-      }
-      break;
-    case 2:
-      for (sunindextype i = first; i < n; ++i) {
-        double xi = x[i];
-        xi -= u0 * c0[i];
-        xi -= u1 * c1[i];
-        x[i] = xi;
-      }
-      break;
-    case 1:
-      for (sunindextype i = first; i < n; ++i) x[i] -= u0 * c0[i];
-      break;
-    default:
-      break;
+    case 4: return SubtractStepsOf<4>(c, u, first, n, x);
+    case 3: return SubtractStepsOf<3>(c, u, first, n, x);
+    case 2: return SubtractStepsOf<2>(c, u, first, n, x);
+    case 1: return SubtractStepsOf<1>(c, u, first, n, x);
+    default: return;
   }
 }
 
@@ -184,19 +163,17 @@ void EliminateInPlace(const double* a, sunindextype n, sunindextype k_end, doubl
     }
     const double u2 = x[k + 2];
     if (!kSkipZero || u2 != 0.0) x[k + 3] -= u2 * c[2][k + 3];
-    const double u3 = x[k + 3];
-    if (!kSkipZero || (u0 != 0.0 && u1 != 0.0 && u2 != 0.0 && u3 != 0.0)) {
-      const double u[4] = {u0, u1, u2, u3};
+    const double u[4] = {u0, u1, u2, x[k + 3]};
+    if (!kSkipZero || (u[0] != 0.0 && u[1] != 0.0 && u[2] != 0.0 && u[3] != 0.0)) {
       SubtractSteps(c, u, 4, k + 4, n, x);
     } else {  // only the steps with a nonzero multiplier, still in increasing k
       const double* kept_c[4] = {a, a, a, a};
       double kept_u[4] = {0.0, 0.0, 0.0, 0.0};
       int m = 0;
-      const double us[4] = {u0, u1, u2, u3};
       for (int s = 0; s < 4; ++s) {
-        if (us[s] == 0.0) continue;
+        if (u[s] == 0.0) continue;
         kept_c[m] = c[s];
-        kept_u[m++] = us[s];
+        kept_u[m++] = u[s];
       }
       SubtractSteps(kept_c, kept_u, m, k + 4, n, x);
     }
