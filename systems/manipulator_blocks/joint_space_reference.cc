@@ -77,29 +77,31 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
   const Eigen::VectorXd& rotation = get_input_port(kRotationInput).Eval(context);
   const Eigen::VectorXd& twist = get_input_port(kTwistInput).Eval(context);
   const Eigen::VectorXd& acceleration = get_input_port(kAccelerationInput).Eval(context);
+  const Eigen::VectorXd* jerk = options_.with_jerk ? &get_input_port(kJerkInput).Eval(context) : nullptr;
   const auto reference = context.get_discrete_state();
+  using K = JointSpaceReferenceTable;
   // The record is reused when (t, inputs, reference) are those it holds; compared in place,
   // the time first (a new time is the usual miss).
   const double* held = cache.key.data();
-  if (cache.valid && held[0] == context.get_time() && SameValues(held + 1, position.data(), 3) &&
-      SameValues(held + 4, rotation.data(), 9) && SameValues(held + 13, twist.data(), 6) &&
-      SameValues(held + 19, acceleration.data(), 6) &&
-      (!options_.with_jerk || SameValues(held + 25, get_input_port(kJerkInput).Eval(context).data(), 6)) &&
-      SameValues(held + 31, reference.data(), 7)) {
+  if (cache.valid && held[K::kTime] == context.get_time() && SameValues(held + K::kPosition, position.data(), 3) &&
+      SameValues(held + K::kRotation, rotation.data(), 9) && SameValues(held + K::kTwist, twist.data(), 6) &&
+      SameValues(held + K::kAcceleration, acceleration.data(), 6) &&
+      (jerk == nullptr || SameValues(held + K::kJerk, jerk->data(), 6)) &&
+      SameValues(held + K::kReference, reference.data(), 7)) {
     return cache;
   }
   Cache::Key key;
-  key[0] = context.get_time();
-  key.segment<3>(1) = position;
-  key.segment<9>(4) = rotation;
-  key.segment<6>(13) = twist;
-  key.segment<6>(19) = acceleration;
-  if (options_.with_jerk) {
-    key.segment<6>(25) = get_input_port(kJerkInput).Eval(context);
+  key[K::kTime] = context.get_time();
+  key.segment<3>(K::kPosition) = position;
+  key.segment<9>(K::kRotation) = rotation;
+  key.segment<6>(K::kTwist) = twist;
+  key.segment<6>(K::kAcceleration) = acceleration;
+  if (jerk != nullptr) {
+    key.segment<6>(K::kJerk) = *jerk;
   } else {
-    key.segment<6>(25).setZero();
+    key.segment<6>(K::kJerk).setZero();
   }
-  key.segment<7>(31) = reference;
+  key.segment<7>(K::kReference) = reference;
   cache.valid = false;
   const JointSpaceReferenceTable::Entry* precomputed =
       options_.precomputed ? options_.precomputed->Find(key) : nullptr;
@@ -134,7 +136,7 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
     const Vector6d twist6 = twist;
     const Vector6d acceleration6 = acceleration;
     if (options_.with_jerk) {
-      const Vector6d jerk6 = key.segment<6>(25);
+      const Vector6d jerk6 = key.segment<6>(K::kJerk);
       cache.motion = OperationalToJointSpace(chain_, cache.ws, cache.q, twist6, acceleration6, jerk6,
                                              options_.conversion);
     } else {

@@ -29,8 +29,11 @@ namespace rled::manipulator {
 class JointSpaceReferenceTable {
  public:
   /// The cache key of JointSpaceReference: [t, position (3), rotation (9, column-major),
-  /// twist (6), acceleration (6), jerk (6; zero without jerk), unwrap reference (7)].
-  static constexpr int kKeySize = 1 + 3 + 9 + 6 + 6 + 6 + 7;
+  /// twist (6), acceleration (6), jerk (6; zero without jerk), unwrap reference (7)],
+  /// each part starting at its offset below.
+  static constexpr int kTime = 0, kPosition = 1, kRotation = 4, kTwist = 13, kAcceleration = 19, kJerk = 25,
+                       kReference = 31;
+  static constexpr int kKeySize = kReference + 7;
   using Key = Eigen::Matrix<double, kKeySize, 1>;
 
   struct Entry {
