@@ -4,10 +4,9 @@
 /// Thread-safe: Evaluate() is const and every run has its own diagram (scenario_run.h),
 /// so any number of threads may evaluate at once.
 
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <memory>
 
 #include "rled/diagrams/scenario.h"
 #include "rled/diagrams/tuning/cost.h"
@@ -43,7 +42,7 @@ class Evaluator final : public EvaluationBackend {
   /// simulation); throws std::invalid_argument naming the bad key. Then records the
   /// desired motion at the log times once (diagrams::RecordDesiredMotion), which every
   /// run whose trajectory, IK and log period are the scenario's looks up instead of
-  /// computing it again (the same numbers, about 15 % less CPU per run).
+  /// computing it again (the same numbers, about 11 % fewer instructions per run).
   Evaluator(diagrams::Scenario scenario, TuningSpec spec);
 
   EvaluationResult Evaluate(const std::vector<double>& parameters) const override;

@@ -33,9 +33,6 @@ const char* LawName(SlidingModeLaw law, bool use_reference_jerk) {
   return "unknown law";
 }
 
-// The same function as the IK's (bit for bit), which skips std::remainder for the
-// angles met here (tracking errors within ±2.5π): it was 2 % of a reference run.
-
 TrackingError ComputeTrackingError(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const Eigen::Ref<const Eigen::VectorXd>& qdot,
                                    const Eigen::Ref<const Eigen::VectorXd>& qddot,

@@ -39,7 +39,8 @@ enum class SlidingModeLaw {
 /// jerk-free numbers (54)/(55).
 const char* LawName(SlidingModeLaw law, bool use_reference_jerk);
 
-/// An angle wrapped to (−π, π].
+/// An angle wrapped to (−π, π]: the IK's function (bit for bit), which skips std::remainder
+/// for the angles met here (tracking errors within ±2.5π; it was 2 % of a reference run).
 inline double WrapToPi(double angle) { return manipulator::WrapAngle(angle); }
 
 /// The tracking errors of MODEL.md §3: e = wrap(q − q_d) joint by joint (angles compared

@@ -69,8 +69,7 @@ struct Workspace {
       j.com_in_joint = c.com_in_joint.cast<S>();
       j.inertia_about_com_in_joint = c.inertia_about_com_in_joint.cast<S>();
       const Eigen::Matrix3d& I_link = chain_in.link(i).inertia.inertia_about_com;
-      j.inertia_diagonal_in_link = I_link(0, 1) == 0.0 && I_link(0, 2) == 0.0 && I_link(1, 2) == 0.0 &&
-                                   I_link(1, 0) == 0.0 && I_link(2, 0) == 0.0 && I_link(2, 1) == 0.0;
+      j.inertia_diagonal_in_link = I_link.isDiagonal(0.0);  // every off-diagonal entry exactly 0
       j.principal_moments_in_link = I_link.diagonal().cast<S>();
       j.massless = c.mass == 0.0 && I_link.isZero(0.0);
       j.rotor_inertia = S(c.rotor_inertia);
