@@ -112,15 +112,20 @@ class StepWatcher final : public LeafSystem {
   }
 };
 
+// [source] ─▶ [watcher]: a diagram whose only event is the watcher's per-step publish.
+std::unique_ptr<Diagram> MakeWatchedSource(const std::string& name, bool reads_input, int* calls, double* seen) {
+  DiagramBuilder builder(name);
+  auto* source = builder.AddSystem<CountingSource>(calls);
+  auto* watcher = builder.AddSystem<StepWatcher>(reads_input, seen);
+  builder.Connect(*source, *watcher);
+  return builder.Build();
+}
+
 TEST(DiagramTest, PublishEvaluatesOutputsOnlyForHandlersThatReadInputs) {
   for (const bool reads_input : {false, true}) {
     int calls = 0;
     double seen = 0.0;
-    DiagramBuilder builder("watch");
-    auto* source = builder.AddSystem<CountingSource>(&calls);
-    auto* watcher = builder.AddSystem<StepWatcher>(reads_input, &seen);
-    builder.Connect(*source, *watcher);
-    auto diagram = builder.Build();
+    auto diagram = MakeWatchedSource("watch", reads_input, &calls, &seen);
     auto context = diagram->CreateDefaultContext();
     EXPECT_EQ(diagram->PublishReadsInputsAt(0.0, /*per_step=*/true), reads_input);
     EXPECT_FALSE(diagram->PublishReadsInputsAt(0.0, /*per_step=*/false));
@@ -135,13 +140,9 @@ TEST(DiagramTest, EventsOfASubsystemNestedAmongEventlessOnesAreFound) {
   // one of its own subsystems does.
   double seen = 0.0;
   int calls = 0;
-  DiagramBuilder inner_builder("inner");
-  auto* source = inner_builder.AddSystem<CountingSource>(&calls);
-  auto* watcher = inner_builder.AddSystem<StepWatcher>(true, &seen);
-  inner_builder.Connect(*source, *watcher);
   DiagramBuilder builder("outer");
   auto* before = builder.AddSystem<CountingSource>(&calls, "before");
-  builder.AddSystem(inner_builder.Build());
+  builder.AddSystem(MakeWatchedSource("inner", /*reads_input=*/true, &calls, &seen));
   auto* after = builder.AddSystem<PassThrough>("after", 1);
   builder.Connect(*before, *after);
   auto with_events = builder.Build();
