@@ -107,6 +107,20 @@ TEST(DesiredMotionTableTest, SameDesiredMotionSeesTheFieldsThatShapeIt) {
   for (std::size_t k = 0; k < others.size(); ++k) EXPECT_FALSE(SameDesiredMotion(s, others[k])) << "case " << k;
 }
 
+TEST(DesiredMotionTableTest, BadTableAndRecordingArgumentsAreNamed) {
+  EXPECT_THAT([] { manipulator::JointSpaceReferenceTable(0.0, 10); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("JointSpaceReferenceTable: period must be positive and finite, got 0")));
+  EXPECT_THAT([] { manipulator::JointSpaceReferenceTable(1e-3, 0); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("JointSpaceReferenceTable: size must be at least 1, got 0")));
+  const ReferenceDiagram built = BuildReferenceDiagram(ShortPaperScenario(0.01));
+  manipulator::JointSpaceReferenceTable table(1e-3, 10);
+  EXPECT_THAT([&] { built.inverse_kinematics->RecordInto(nullptr, &table); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("JointSpaceReference 'inverse_kinematics': RecordInto: context is null")));
+}
+
 TEST(DesiredMotionTableTest, AScenarioWithoutFixedLogTimesIsRejected) {
   Scenario s = ShortPaperScenario();
   s.log_period_s = 0.0;

@@ -125,6 +125,17 @@ TEST(ReferenceDiagramTest, NonPositivePlantFactorIsRejectedNamingTheKey) {
   s.plant.link_mass_scale[2] = 0.0;
   EXPECT_THAT([&] { BuildReferenceDiagram(s); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("plant.link_mass_scale")));
+  // Called directly (no validation first), a factor vector of the wrong size is named.
+  Scenario short_factors = PaperScenario();
+  short_factors.plant.link_mass_scale = Eigen::VectorXd::Ones(5);
+  EXPECT_THAT([&] { MakePlantRobot(short_factors); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("plant.link_mass_scale has 5 entries; the robot has 6 links")));
+  short_factors = PaperScenario();
+  short_factors.plant.motor_L_scale = Eigen::VectorXd::Ones(7);
+  EXPECT_THAT([&] { PlantMotors(short_factors); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("plant.motor_L_scale has 7 entries; the motors have 6")));
 }
 
 TEST(ReferenceDiagramTest, BadScenarioIsRejected) {

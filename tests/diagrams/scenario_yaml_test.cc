@@ -248,6 +248,20 @@ TEST(ScenarioYamlTest, CvodeOrderAndErrorTestFailuresAreReadAndChecked) {
   EXPECT_NO_THROW(ParseScenarioYaml("integrator:\n  name: cvode-adams\n  max_order: 9\n", "adams.yaml"));
 }
 
+TEST(ScenarioYamlTest, PlantFactorsAreReadAndChecked) {
+  const Scenario s = ParseScenarioYaml("plant:\n  link_mass_scale: [1.2, 1.2, 1.2, 1.2, 1.2, 0.8]\n", "p.yaml");
+  EXPECT_EQ(s.plant.link_mass_scale[5], 0.8);
+  EXPECT_EQ(s.plant.motor_R_scale, Eigen::VectorXd::Ones(6));
+  EXPECT_THAT(ScenarioToYaml(s), ::testing::HasSubstr("link_mass_scale: [1.2, 1.2, 1.2, 1.2, 1.2, 0.8]"));
+  EXPECT_THAT([] { ParseScenarioYaml("plant:\n  motor_R_scale: [1, 1, 0, 1, 1, 1]\n", "zero.yaml"); },
+              ThrowsMessage<std::invalid_argument>(
+                  MatchesRegex("zero.yaml:2: plant\\.motor_R_scale\\[2\\]: must be positive, got 0")));
+  EXPECT_THAT([] { ParseScenarioYaml("plant:\n  motor_K_t_scale: [1, 1]\n", "short.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("short.yaml:2: plant\\.motor_K_t_scale: must have 6 entries, got 2")));
+  EXPECT_THAT([] { ParseScenarioYaml("plant:\n  link_mass: [1, 1, 1, 1, 1, 1]\n", "typo.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("typo.yaml:2: plant\\.link_mass: unknown key \\(known here: link_mass_scale, .*")));
+}
+
 TEST(ScenarioYamlTest, BadYamlAndMissingFile) {
   EXPECT_THAT([] { ParseScenarioYaml("controller: [1, 2\n", "broken.yaml"); },
               ThrowsMessage<std::invalid_argument>(MatchesRegex("broken.yaml:[0-9]+: not valid YAML: .*")));
