@@ -232,18 +232,22 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   // or without feedthrough: derivatives and updates read inputs too) or a diagram
   // output. An unconnected output (e.g. a trajectory's jerk beside a jerk-free
   // controller) costs nothing; calling its port directly still computes it.
-  // Derivatives and updates need the sources of the inputs that are not publish-only,
-  // and (transitively, through feedthrough) what those sources read. A subsystem that
-  // is itself a diagram reads its inputs conservatively: always.
+  // Derivatives and updates need the sources of the inputs that the subsystems with
+  // state read (all but the publish-only ones), and (transitively, through
+  // feedthrough) what those sources read. A stateless subsystem reads its inputs only
+  // for its outputs (the feedthrough edges) and its publishes: a multiplexer that
+  // feeds a logger costs nothing in a derivative evaluation. A subsystem that is
+  // itself a diagram with state reads its inputs conservatively: always.
   std::vector<bool> consumed(static_cast<std::size_t>(num_nodes), false);
   std::vector<int> pending;  // sources of inputs that derivatives and updates may read
   for (std::size_t s = 0; s < sources_.size(); ++s) {
+    const bool has_state = systems_[s]->num_continuous_states() > 0 || systems_[s]->num_discrete_states() > 0;
     for (std::size_t i = 0; i < sources_[s].size(); ++i) {
       const Diagram::InputSource& src = sources_[s][i];
       if (src.kind != Diagram::InputSource::Kind::kOutput) continue;
       const int node = first_node[static_cast<std::size_t>(src.system)] + src.index;
       consumed[static_cast<std::size_t>(node)] = true;
-      if (!systems_[s]->get_input_port(static_cast<int>(i)).read_by_publish_only()) pending.push_back(node);
+      if (has_state && !systems_[s]->get_input_port(static_cast<int>(i)).read_by_publish_only()) pending.push_back(node);
     }
   }
   for (const auto& [s, p] : exported_outputs_) {

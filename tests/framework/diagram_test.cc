@@ -212,6 +212,36 @@ TEST(DiagramTest, OutputsReadOnlyByPublishOnlyInputsAreNotComputedForDerivatives
   EXPECT_EQ(seen, 1.0);
 }
 
+// A stateless block reads its inputs only for its outputs and publishes: what feeds a
+// multiplexer in front of a logger is not computed for derivatives, while what feeds
+// an integrator through a stateless block still is.
+TEST(DiagramTest, InputsOfStatelessBlocksAreReadForDerivativesOnlyThroughTheirOutputs) {
+  int logged_calls = 0, integrated_calls = 0;
+  double seen = 0.0;
+  DiagramBuilder builder("logged_through_a_pass");
+  auto* logged = builder.AddSystem<CountingSource>(&logged_calls, "logged");
+  auto* to_logger = builder.AddSystem<PassThrough>("to_logger", 1);
+  auto* reader = builder.AddSystem<PublishOnlyReader>(&seen);
+  auto* integrated = builder.AddSystem<CountingSource>(&integrated_calls, "integrated");
+  auto* to_integrator = builder.AddSystem<PassThrough>("to_integrator", 1);
+  auto* integrator = builder.AddSystem<TestIntegrator>("integrator", 1, 0.0);
+  builder.Connect(*logged, *to_logger);
+  builder.Connect(*to_logger, *reader);
+  builder.Connect(*integrated, *to_integrator);
+  builder.Connect(*to_integrator, *integrator);
+  auto diagram = builder.Build();
+  EXPECT_FALSE(to_logger->get_input_port(0).read_by_publish_only());
+  auto context = diagram->CreateDefaultContext();
+  Eigen::VectorXd xdot(1);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[0], 1.0);
+  EXPECT_EQ(integrated_calls, 1);
+  EXPECT_EQ(logged_calls, 0);
+  diagram->Publish(*context, /*per_step=*/true);
+  EXPECT_EQ(logged_calls, 1);
+  EXPECT_EQ(seen, 1.0);
+}
+
 TEST(DiagramTest, ForeignContextIsRejectedNamingBothSystems) {
   auto a = MakeChain("a");
   auto b = MakeChain("b");
