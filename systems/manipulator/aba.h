@@ -28,6 +28,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "rled/systems/manipulator/crba.h"
 #include "rled/systems/manipulator/forward_kinematics.h"
@@ -36,57 +37,43 @@
 namespace rled::manipulator {
 namespace internal {
 
-/// The three passes above on ws.q, ws.v and τ into ws.joint_acceleration; runs
-/// ForwardKinematicsUnchecked first (so the frames of ForwardKinematics are filled too).
-template <class S, class Dt>
-void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dt>& tau, Friction friction,
-                  const char* algorithm) {
+/// The passes above split by what they depend on, so that a call at the q of the previous
+/// one skips what depends on q alone (a finite-difference Jacobian perturbs q̇, the
+/// currents and other states at an unchanged q in most of its columns):
+///  - AbaInertiaPasses (q): forward kinematics, S_i, the link inertias I_i, and pass 2's
+///    U_i, D_i and the downdates I^A_{i−1} += I^A_i − U Uᵀ / D;
+///  - AbaBiasPasses (q̇, τ): pass 1's velocity products and bias forces p^A_i from the
+///    stored I_i, pass 2's u_i and p^A_{i−1} += p^A_i + U u / D, and pass 3.
+/// Each quantity is computed by the same operations in the same order as in one sweep,
+/// so a skipped call gives the same bits.
+template <class S>
+void AbaInertiaPasses(const Chain& chain, Workspace<S>& ws, const char* algorithm) {
   const int n = ws.n;
   ForwardKinematicsUnchecked(ws);
-  // Pass 1, outward.
-  Vector3<S> omega = Vector3<S>::Zero(), velocity = Vector3<S>::Zero();
-  Vector3<S> sum_angular = Vector3<S>::Zero(), sum_linear = Vector3<S>::Zero();  // C_i
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     const JointConstantsOf<S>& joint = ws.joint[k];
-    const Placement<S>& frame = ws.joint_frames[k];
-    const Vector3<S>& z = ws.axis[k];
-    const Vector3<S> s = frame.p.cross(z);
-    ws.motion_subspace_linear[k] = s;
-    const Vector3<S> rate_angular = z * ws.v[i], rate_linear = s * ws.v[i];
-    omega += rate_angular;
-    velocity += rate_linear;
-    // c = v × (S q̇) = [ω × w; ω × u + v × w] for S q̇ = [w; u]; c_0 = 0 exactly (v_0 = S_0 q̇_0).
-    if (i > 0) {
-      sum_angular += omega.cross(rate_angular);
-      sum_linear += omega.cross(rate_linear) + velocity.cross(rate_angular);
-    }
+    ws.motion_subspace_linear[k] = ws.joint_frames[k].p.cross(ws.axis[k]);
     Matrix3<S>& A = ws.articulated_angular[k];
     if (joint.massless) {
-      // I_i = 0, so p^A_i = I_i C_i + v_i ×* I_i v_i = 0 too (a massless link, MODEL.md §2).
+      // I_i = 0 (a massless link, MODEL.md §2).
       A.setZero();
       ws.articulated_coupling[k].setZero();
       ws.articulated_linear[k].setZero();
-      ws.bias_moment[k].setZero();
-      ws.bias_force[k].setZero();
+      ws.link_angular[k].setZero();
+      ws.link_first_moment[k].setZero();
       continue;
     }
-    Vector3<S> h;
+    Vector3<S>& h = ws.link_first_moment[k];
     LinkInertiaAboutBaseOrigin(ws, k, h, A);
+    ws.link_angular[k] = A;
     ws.articulated_coupling[k] << S(0), -h.z(), h.y(), h.z(), S(0), -h.x(), -h.y(), h.x(), S(0);  // [h]×
     ws.articulated_linear[k] = joint.mass * Matrix3<S>::Identity();
-    // p^A = I C + v ×* (I v) with I v = [A ω + h × v; m v − h × ω] and v ×* [n; f] =
-    // [ω × n + v × f; ω × f] (RBDA eq. 2.24); by the Jacobi identity ω × (h × v) − v × (h × ω)
-    // = h × (ω × v), and v × v = 0, so
-    //   p^A = [ω × A ω + A C_ω + h × e;  m e + (h × ω) × ω + C_ω × h],  e = ω × v + C_v:
-    // six cross products instead of nine.
-    const Vector3<S> e = omega.cross(velocity) + sum_linear;
-    ws.bias_moment[k] = omega.cross(Times(A, omega)) + Times(A, sum_angular) + h.cross(e);
-    ws.bias_force[k] = joint.mass * e + h.cross(omega).cross(omega) + sum_angular.cross(h);
   }
-  // Pass 2, inward. A and C of I^A = [A B; Bᵀ C] are symmetric (the link inertias are,
-  // and so is every downdate U Uᵀ / D added to them), so only their upper triangles are
-  // read and written here (SymmetricTimes, the loop below): 6 entries each instead of 9.
+  // Pass 2's inertias, inward. A and C of I^A = [A B; Bᵀ C] are symmetric (the link
+  // inertias are, and so is every downdate U Uᵀ / D added to them), so only their upper
+  // triangles are read and written here (SymmetricTimes, the loop below): 6 entries each
+  // instead of 9.
   for (int i = n - 1; i >= 0; --i) {
     const size_t k = static_cast<size_t>(i);
     const JointConstantsOf<S>& joint = ws.joint[k];
@@ -105,17 +92,10 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
       throw std::runtime_error(message.str());
     }
     const S pivot_inverse = S(1) / pivot;
-    S u = S(tau[i]) - z.dot(ws.bias_moment[k]) - s.dot(ws.bias_force[k]);
-    if (friction == Friction::kIncluded) u -= joint.viscous_friction * ws.v[i];
     ws.articulated_axis_moment[k] = U_moment;
     ws.articulated_axis_force[k] = U_force;
     ws.articulated_pivot_inverse[k] = pivot_inverse;
-    ws.articulated_torque[k] = u;
     if (i == 0) break;
-    // p^a = p^A + U u / D (no I^a c term: see ā above), added to the parent's.
-    const S w = u * pivot_inverse;
-    ws.bias_moment[k - 1] += ws.bias_moment[k] + U_moment * w;
-    ws.bias_force[k - 1] += ws.bias_force[k] + U_force * w;
     // I^a = I^A − U Uᵀ / D added to the parent's, the upper triangles of A and C only.
     const Vector3<S> U_moment_scaled = U_moment * pivot_inverse;
     const Vector3<S> U_force_scaled = U_force * pivot_inverse;
@@ -130,6 +110,58 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
       for (int row = 0; row < 3; ++row) B_parent(row, col) += B(row, col) - U_moment_scaled[row] * U_force[col];
     }
   }
+}
+
+/// See AbaInertiaPasses; needs its results for ws.q.
+template <class S, class Dt>
+void AbaBiasPasses(Workspace<S>& ws, const Eigen::MatrixBase<Dt>& tau, Friction friction) {
+  const int n = ws.n;
+  // Pass 1, outward.
+  Vector3<S> omega = Vector3<S>::Zero(), velocity = Vector3<S>::Zero();
+  Vector3<S> sum_angular = Vector3<S>::Zero(), sum_linear = Vector3<S>::Zero();  // C_i
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    const JointConstantsOf<S>& joint = ws.joint[k];
+    const Vector3<S>& z = ws.axis[k];
+    const Vector3<S>& s = ws.motion_subspace_linear[k];
+    const Vector3<S> rate_angular = z * ws.v[i], rate_linear = s * ws.v[i];
+    omega += rate_angular;
+    velocity += rate_linear;
+    // c = v × (S q̇) = [ω × w; ω × u + v × w] for S q̇ = [w; u]; c_0 = 0 exactly (v_0 = S_0 q̇_0).
+    if (i > 0) {
+      sum_angular += omega.cross(rate_angular);
+      sum_linear += omega.cross(rate_linear) + velocity.cross(rate_angular);
+    }
+    if (joint.massless) {
+      // I_i = 0, so p^A_i = I_i C_i + v_i ×* I_i v_i = 0 too.
+      ws.bias_moment[k].setZero();
+      ws.bias_force[k].setZero();
+      continue;
+    }
+    const Matrix3<S>& A = ws.link_angular[k];
+    const Vector3<S>& h = ws.link_first_moment[k];
+    // p^A = I C + v ×* (I v) with I v = [A ω + h × v; m v − h × ω] and v ×* [n; f] =
+    // [ω × n + v × f; ω × f] (RBDA eq. 2.24); by the Jacobi identity ω × (h × v) − v × (h × ω)
+    // = h × (ω × v), and v × v = 0, so
+    //   p^A = [ω × A ω + A C_ω + h × e;  m e + (h × ω) × ω + C_ω × h],  e = ω × v + C_v:
+    // six cross products instead of nine.
+    const Vector3<S> e = omega.cross(velocity) + sum_linear;
+    ws.bias_moment[k] = omega.cross(Times(A, omega)) + Times(A, sum_angular) + h.cross(e);
+    ws.bias_force[k] = joint.mass * e + h.cross(omega).cross(omega) + sum_angular.cross(h);
+  }
+  // Pass 2's bias forces, inward.
+  for (int i = n - 1; i >= 0; --i) {
+    const size_t k = static_cast<size_t>(i);
+    const JointConstantsOf<S>& joint = ws.joint[k];
+    S u = S(tau[i]) - ws.axis[k].dot(ws.bias_moment[k]) - ws.motion_subspace_linear[k].dot(ws.bias_force[k]);
+    if (friction == Friction::kIncluded) u -= joint.viscous_friction * ws.v[i];
+    ws.articulated_torque[k] = u;
+    if (i == 0) break;
+    // p^a = p^A + U u / D (no I^a c term: see ā above), added to the parent's.
+    const S w = u * ws.articulated_pivot_inverse[k];
+    ws.bias_moment[k - 1] += ws.bias_moment[k] + ws.articulated_axis_moment[k] * w;
+    ws.bias_force[k - 1] += ws.bias_force[k] + ws.articulated_axis_force[k] * w;
+  }
   // Pass 3, outward, on ā. A base accelerating upwards at −g stands for gravity.
   Vector3<S> alpha = Vector3<S>::Zero();
   Vector3<S> acceleration = -ws.gravity;
@@ -142,6 +174,29 @@ void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<
     alpha += ws.axis[k] * qdd;
     acceleration += ws.motion_subspace_linear[k] * qdd;
   }
+}
+
+/// The passes above on ws.q, ws.v and τ into ws.joint_acceleration; runs
+/// ForwardKinematicsUnchecked first (so the frames of ForwardKinematics are filled too),
+/// except when nothing has changed the frames since this workspace's last Aba at the same
+/// q (bit for bit; double only): then the q-only passes are skipped, and the frames are
+/// still those of q. The kinematics invalidate that (ws.aba_inertia_valid).
+template <class S, class Dt>
+void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dt>& tau, Friction friction,
+                  const char* algorithm) {
+  bool inertias_current = false;
+  if constexpr (std::is_same_v<S, double>) {
+    inertias_current = ws.aba_inertia_valid;
+    for (int i = 0; inertias_current && i < ws.n; ++i) inertias_current = ws.aba_inertia_q[i] == ws.q[i];
+  }
+  if (!inertias_current) {
+    AbaInertiaPasses(chain, ws, algorithm);  // its kinematics clear aba_inertia_valid
+    if constexpr (std::is_same_v<S, double>) {
+      ws.aba_inertia_q = ws.q;
+      ws.aba_inertia_valid = true;
+    }
+  }
+  AbaBiasPasses(ws, tau, friction);
 }
 
 /// The argument checks, then AbaUnchecked; `who` names the public function in messages.

@@ -15,6 +15,7 @@ namespace internal {
 /// FK without argument checks; ws.q must hold q.
 template <class S>
 void ForwardKinematicsUnchecked(Workspace<S>& ws) {
+  ws.aba_inertia_valid = false;  // the frames move (aba.h)
   // The trig first, in its own loop: it does not depend on the chain of products below,
   // so the processor overlaps it instead of waiting on each frame.
   std::array<S, kMaxJoints> sines, cosines;
@@ -88,6 +89,7 @@ void ForwardKinematicsUnchecked(Workspace<S>& ws) {
 /// The tool frame only, into ws.tool_frame; ws.q must hold q. Nothing else is stored.
 template <class S>
 void ToolFrameUnchecked(Workspace<S>& ws) {
+  ws.aba_inertia_valid = false;  // the tool frame moves (aba.h)
   const int n = ws.n;
   std::array<S, kMaxJoints> sines, cosines;
   SinCosArray(ws.q.data(), n, sines.data(), cosines.data());

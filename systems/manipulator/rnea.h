@@ -19,6 +19,7 @@ namespace internal {
 /// The trig first, two angles at a time (SinCosArray), as in ForwardKinematicsUnchecked.
 template <class S>
 void RelativePlacements(Workspace<S>& ws) {
+  ws.aba_inertia_valid = false;  // the placements move (aba.h)
   std::array<S, kMaxJoints> sines, cosines;
   SinCosArray(ws.q.data(), ws.n, sines.data(), cosines.data());
   for (int i = 0; i < ws.n; ++i) {

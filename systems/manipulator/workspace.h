@@ -87,18 +87,18 @@ struct Workspace {
       z_axis_form = z_axis_form && c.axis_kind == AxisKind::kZ && link_ok && (i == 0 || c.placement_is_identity);
     }
     gravity = chain_in.gravity().cast<S>();
-    q = v = a = tau = gravity_torques = joint_acceleration = JointVector<S>::Zero(n);
+    q = v = a = tau = gravity_torques = joint_acceleration = aba_inertia_q = JointVector<S>::Zero(n);
     mass_matrix = coriolis_matrix = cholesky_factor = JointMatrix<S>::Zero(n, n);
     jacobian = jacobian_dot = jacobian_ddot = Jacobian<S>::Zero(6, n);
     for (auto* array : {&omega, &omega_dot, &origin_velocity, &origin_acceleration, &axis, &axis_dot,
                         &axis_ddot, &local_omega, &local_omega_dot, &local_acceleration, &force, &moment,
                         &composite_first_moment, &motion_subspace_linear, &bias_moment, &bias_force,
-                        &articulated_axis_moment, &articulated_axis_force}) {
+                        &articulated_axis_moment, &articulated_axis_force, &link_first_moment}) {
       array->fill(Vector3<S>::Zero());
     }
     composite_mass.fill(S(0));
     composite_inertia.fill(Matrix3<S>::Zero());
-    for (auto* array : {&articulated_angular, &articulated_coupling, &articulated_linear}) {
+    for (auto* array : {&articulated_angular, &articulated_coupling, &articulated_linear, &link_angular}) {
       array->fill(Matrix3<S>::Zero());
     }
     articulated_pivot_inverse.fill(S(0));
@@ -163,6 +163,14 @@ struct Workspace {
   std::array<Vector3<S>, kMaxJoints> articulated_axis_moment, articulated_axis_force;  ///< U_i = I^A_i S_i
   std::array<S, kMaxJoints> articulated_pivot_inverse;  ///< 1 / D_i, D_i = S_iᵀ U_i + rotor inertia
   std::array<S, kMaxJoints> articulated_torque;         ///< u_i = τ_i [− d_i q̇_i] − S_iᵀ p^A_i
+  /// Link i's own inertia I_i = [A [h]×; [h]×ᵀ m 1]: A about the base origin, h = m c.
+  std::array<Matrix3<S>, kMaxJoints> link_angular;
+  std::array<Vector3<S>, kMaxJoints> link_first_moment;
+  /// The q at which Aba last computed the q-only quantities above (aba.h), and whether
+  /// they and the frames of ForwardKinematics still belong to it: every kinematics pass
+  /// (ForwardKinematics, the RNEA's relative placements, ToolFrame) clears the flag.
+  JointVector<S> aba_inertia_q;
+  bool aba_inertia_valid = false;
 };
 
 }  // namespace rled::manipulator

@@ -1,6 +1,7 @@
 #include "rled/systems/manipulator/forward_dynamics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -66,6 +67,54 @@ TEST_P(ForwardDynamicsTest, AbaEqualsCrbaCholesky) {
       EXPECT_EQ(ForwardDynamics(chain_, ws_, q, v, tau, friction), a) << "ForwardDynamics runs Aba";
     }
   }
+}
+
+// A call at the previous call's q skips the q-only passes (aba.h). It must give the bits
+// of a call on a fresh workspace, for new q̇ and τ, and also after another algorithm has
+// moved the workspace's frames to another q (which must invalidate what was kept): then
+// the frames must again be those of q.
+TEST_P(ForwardDynamicsTest, AbaAtAnUnchangedQEqualsAFreshWorkspaceBitForBit) {
+  std::mt19937 rng(54);
+  const int n = chain_.num_joints();
+  const JointVectord q = testing::RandomJointVector(rng, n, 3.1);
+  const JointVectord other_q = testing::RandomJointVector(rng, n, 3.1);
+  Aba(chain_, ws_, q, testing::RandomJointVector(rng, n, 2.0), testing::RandomJointVector(rng, n, 50.0));
+  EXPECT_TRUE(ws_.aba_inertia_valid);
+  auto fresh = [&](const JointVectord& v, const JointVectord& tau) {
+    Workspace<double> ws(chain_);
+    return JointVectord(Aba(chain_, ws, q, v, tau));
+  };
+  for (int trial = 0; trial < 6; ++trial) {
+    const JointVectord v = testing::RandomJointVector(rng, n, 2.0);
+    const JointVectord tau = testing::RandomJointVector(rng, n, 50.0);
+    // Between calls: nothing, then each kinematics pass that moves the frames.
+    switch (trial) {
+      case 2: ForwardKinematics(chain_, ws_, other_q); break;
+      case 3: Rnea(chain_, ws_, other_q, v, tau); break;
+      case 4: ToolFrame(chain_, ws_, other_q); break;
+      case 5: Crba(chain_, ws_, other_q); break;
+      default: break;
+    }
+    EXPECT_EQ(ws_.aba_inertia_valid, trial < 2) << "trial " << trial;
+    const JointVectord a = Aba(chain_, ws_, q, v, tau);
+    EXPECT_EQ(a, fresh(v, tau)) << "trial " << trial;
+    Workspace<double> frames(chain_);
+    ForwardKinematics(chain_, frames, q);
+    EXPECT_TRUE(ws_.tool_frame.R == frames.tool_frame.R && ws_.tool_frame.p == frames.tool_frame.p)
+        << "trial " << trial;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      EXPECT_TRUE(ws_.joint_frames[k].R == frames.joint_frames[k].R && ws_.joint_frames[k].p == frames.joint_frames[k].p)
+          << "trial " << trial << ", joint frame " << i;
+    }
+  }
+  // A q one ulp away is another q.
+  JointVectord nudged = q;
+  nudged[n - 1] = std::nextafter(nudged[n - 1], 10.0);
+  const JointVectord v = testing::RandomJointVector(rng, n, 2.0);
+  const JointVectord tau = testing::RandomJointVector(rng, n, 50.0);
+  Workspace<double> ws(chain_);
+  EXPECT_EQ(Aba(chain_, ws_, nudged, v, tau), Aba(chain_, ws, nudged, v, tau));
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperArmAndGeneralChain, ForwardDynamicsTest, ::testing::Values(0, 1));
