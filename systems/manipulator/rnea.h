@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "rled/systems/manipulator/forward_kinematics.h"
 
@@ -17,9 +18,16 @@ namespace internal {
 
 /// ws.relative[i]: joint frame i in joint frame i−1 at ws.q (the base frame for i = 0).
 /// The trig first, two angles at a time (SinCosArray), as in ForwardKinematicsUnchecked.
+/// Nothing else writes ws.relative, so at the q of the previous call (bit for bit; double
+/// only) they are still there: a finite-difference Jacobian asks again at an unchanged q
+/// in most of its columns.
 template <class S>
 void RelativePlacements(Workspace<S>& ws) {
-  ws.aba_inertia_valid = false;  // the placements move (aba.h)
+  if constexpr (std::is_same_v<S, double>) {
+    bool same = ws.relative_valid;
+    for (int i = 0; same && i < ws.n; ++i) same = ws.relative_q[i] == ws.q[i];
+    if (same) return;
+  }
   std::array<S, kMaxJoints> sines, cosines;
   SinCosArray(ws.q.data(), ws.n, sines.data(), cosines.data());
   for (int i = 0; i < ws.n; ++i) {
@@ -29,6 +37,10 @@ void RelativePlacements(Workspace<S>& ws) {
     RightMultiplyByJointRotation(joint.from_previous_joint.R, joint.axis_kind, joint.axis, cosines[k], sines[k],
                                  relative.R);
     relative.p = joint.from_previous_joint.p;
+  }
+  if constexpr (std::is_same_v<S, double>) {
+    ws.relative_q = ws.q;
+    ws.relative_valid = true;
   }
 }
 

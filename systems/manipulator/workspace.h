@@ -87,7 +87,8 @@ struct Workspace {
       z_axis_form = z_axis_form && c.axis_kind == AxisKind::kZ && link_ok && (i == 0 || c.placement_is_identity);
     }
     gravity = chain_in.gravity().cast<S>();
-    q = v = a = tau = gravity_torques = joint_acceleration = aba_inertia_q = JointVector<S>::Zero(n);
+    q = v = a = tau = gravity_torques = joint_acceleration = aba_inertia_q = relative_q =
+        JointVector<S>::Zero(n);
     mass_matrix = coriolis_matrix = cholesky_factor = JointMatrix<S>::Zero(n, n);
     jacobian = jacobian_dot = jacobian_ddot = Jacobian<S>::Zero(6, n);
     for (auto* array : {&omega, &omega_dot, &origin_velocity, &origin_acceleration, &axis, &axis_dot,
@@ -140,6 +141,8 @@ struct Workspace {
 
   // Rnea (and CrbaForwardDynamics, GravityTorques), in joint frames:
   std::array<Placement<S>, kMaxJoints> relative;  ///< joint frame i in joint frame i−1, at q
+  JointVector<S> relative_q;    ///< the q of `relative` (RelativePlacements, double only)
+  bool relative_valid = false;  ///< whether relative_q is set
   std::array<Vector3<S>, kMaxJoints> local_omega, local_omega_dot, local_acceleration;
   std::array<Vector3<S>, kMaxJoints> force, moment;  ///< f_i, n_i exerted on link i by link i−1
   // Crba: the composite body of links i..n−1 in the base frame, about the base origin.
@@ -167,8 +170,8 @@ struct Workspace {
   std::array<Matrix3<S>, kMaxJoints> link_angular;
   std::array<Vector3<S>, kMaxJoints> link_first_moment;
   /// The q at which Aba last computed the q-only quantities above (aba.h), and whether
-  /// they and the frames of ForwardKinematics still belong to it: every kinematics pass
-  /// (ForwardKinematics, the RNEA's relative placements, ToolFrame) clears the flag.
+  /// they and the frames of ForwardKinematics still belong to it: ForwardKinematics and
+  /// ToolFrame, which move the frames, clear the flag.
   JointVector<S> aba_inertia_q;
   bool aba_inertia_valid = false;
 };

@@ -71,8 +71,8 @@ TEST_P(ForwardDynamicsTest, AbaEqualsCrbaCholesky) {
 
 // A call at the previous call's q skips the q-only passes (aba.h). It must give the bits
 // of a call on a fresh workspace, for new q̇ and τ, and also after another algorithm has
-// moved the workspace's frames to another q (which must invalidate what was kept): then
-// the frames must again be those of q.
+// run at another q (one that moves the workspace's frames must invalidate what was kept):
+// the frames must be those of q.
 TEST_P(ForwardDynamicsTest, AbaAtAnUnchangedQEqualsAFreshWorkspaceBitForBit) {
   std::mt19937 rng(54);
   const int n = chain_.num_joints();
@@ -95,7 +95,8 @@ TEST_P(ForwardDynamicsTest, AbaAtAnUnchangedQEqualsAFreshWorkspaceBitForBit) {
       case 5: Crba(chain_, ws_, other_q); break;
       default: break;
     }
-    EXPECT_EQ(ws_.aba_inertia_valid, trial < 2) << "trial " << trial;
+    // The RNEA's relative placements are not ForwardKinematics' frames: they leave them.
+    EXPECT_EQ(ws_.aba_inertia_valid, trial < 2 || trial == 3) << "trial " << trial;
     const JointVectord a = Aba(chain_, ws_, q, v, tau);
     EXPECT_EQ(a, fresh(v, tau)) << "trial " << trial;
     Workspace<double> frames(chain_);

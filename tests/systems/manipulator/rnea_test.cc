@@ -1,5 +1,6 @@
 #include "rled/systems/manipulator/rnea.h"
 
+#include <cmath>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -8,6 +9,7 @@
 #include "rled/systems/manipulator/coriolis.h"
 #include "rled/systems/manipulator/crba.h"
 #include "rled/systems/manipulator/gravity.h"
+#include "rled/systems/manipulator/mass_matrix_product.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "test_utilities.h"
 
@@ -50,6 +52,34 @@ TEST_P(RneaTest, FrictionAddsDTimesVelocity) {
   const JointVectord without = Rnea(chain_, ws_, q, v, a);
   const JointVectord with = Rnea(chain_, ws_, q, v, a, Friction::kIncluded);
   EXPECT_LT((with - without - chain_.viscous_frictions().cwiseProduct(v)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// The relative placements are kept for the q they were computed at (rnea.h): a call at
+// that q, also after other algorithms have used the workspace at other q, gives the bits
+// of a fresh workspace, and a q one ulp away is another q.
+TEST_P(RneaTest, AtAnUnchangedQEqualsAFreshWorkspaceBitForBit) {
+  std::mt19937 rng(44);
+  const int n = chain_.num_joints();
+  const JointVectord q = testing::RandomJointVector(rng, n, 3.1);
+  const JointVectord other_q = testing::RandomJointVector(rng, n, 3.1);
+  auto expect_fresh_bits = [&](const JointVectord& at, const char* after) {
+    const JointVectord v = testing::RandomJointVector(rng, n, 2.0);
+    const JointVectord a = testing::RandomJointVector(rng, n, 5.0);
+    Workspace<double> fresh(chain_);
+    EXPECT_EQ(Rnea(chain_, ws_, at, v, a), Rnea(chain_, fresh, at, v, a)) << after;
+    EXPECT_EQ(MassMatrixTimes(chain_, ws_, at, a), MassMatrixTimes(chain_, fresh, at, a)) << after;
+    EXPECT_TRUE(ws_.relative_valid && ws_.relative_q == at) << after;
+  };
+  expect_fresh_bits(q, "the first call");
+  expect_fresh_bits(q, "a second call at q");
+  ForwardKinematics(chain_, ws_, other_q);
+  Crba(chain_, ws_, other_q);
+  expect_fresh_bits(q, "kinematics and CRBA at another q");
+  GravityTorques(chain_, ws_, other_q);
+  expect_fresh_bits(q, "gravity torques at another q");
+  JointVectord nudged = q;
+  nudged[0] = std::nextafter(nudged[0], 10.0);
+  expect_fresh_bits(nudged, "q one ulp away");
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperArmAndGeneralChain, RneaTest, ::testing::Values(0, 1));
