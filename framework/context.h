@@ -126,6 +126,10 @@ class Context {
     Eigen::VectorXd* buffer;
     // Set for leaf systems: the block's calc, called directly (skips one dispatch).
     const std::function<void(const Context&, Eigen::Ref<Eigen::VectorXd>)>* leaf_calc;
+    // A function of the time alone (Diagram::time_only_nodes_): the buffer holds its value
+    // at computed_at (NaN: at no time), so it is computed once per time.
+    bool time_only;
+    mutable double computed_at;
   };
   std::vector<OutputEvaluation> output_evaluations_;
   mutable std::vector<std::any> records_;

@@ -77,13 +77,15 @@ std::unique_ptr<Context> Diagram::DoMakeContext() const {
     }
   }
   context->exported_input_targets_ = exported_inputs_;
-  for (const OutputNode& node : eval_order_) {
+  for (std::size_t k = 0; k < eval_order_.size(); ++k) {
+    const OutputNode& node = eval_order_[k];
     const auto s = static_cast<std::size_t>(node.system);
     const auto* leaf = dynamic_cast<const LeafSystem*>(systems_[s].get());
     context->output_evaluations_.push_back(
         {systems_[s].get(), context->subcontexts_[s].get(), node.port,
          &context->output_buffers_[s][static_cast<std::size_t>(node.port)],
-         leaf != nullptr ? &leaf->get_output_calc(node.port) : nullptr});
+         leaf != nullptr ? &leaf->get_output_calc(node.port) : nullptr, time_only_nodes_[k],
+         std::numeric_limits<double>::quiet_NaN()});
   }
   return context;
 }
@@ -96,13 +98,19 @@ void Diagram::DoSetDefaultState(Context* context) const {
 
 void Diagram::EvalNodes(const Context& context, const std::vector<int>& nodes) const {
   const auto* evaluations = context.output_evaluations_.data();
+  const double time = context.get_time();
   for (int n : nodes) {
     const Context::OutputEvaluation& e = evaluations[n];
+    if (e.time_only) {
+      if (e.computed_at == time) continue;
+      e.computed_at = std::numeric_limits<double>::quiet_NaN();  // until the calc has succeeded
+    }
     if (e.leaf_calc != nullptr) {
       (*e.leaf_calc)(*e.context, *e.buffer);
     } else {
       e.system->DoCalcOutput(*e.context, e.port, *e.buffer);
     }
+    if (e.time_only) e.computed_at = time;
   }
 }
 

@@ -93,6 +93,10 @@ class Diagram final : public System {
   std::vector<OutputNode> exported_outputs_;
   std::vector<OutputNode> eval_order_;
   std::vector<int> all_nodes_;  // the nodes some input or diagram output reads, in order
+  // Per node of eval_order_: whether its value depends on the time alone, so that one
+  // computation serves every evaluation at that time (the Newton iterations and the
+  // finite-difference Jacobian of an implicit step all evaluate at one time).
+  std::vector<bool> time_only_nodes_;
   std::vector<int> state_input_nodes_;  // the nodes derivatives and updates need, in order
   // For each exported output: the nodes (indices into eval_order_) it needs, in order.
   std::vector<std::vector<int>> output_nodes_;

@@ -4,6 +4,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include "rled/framework/leaf_system.h"
+
 namespace rled {
 namespace {
 
@@ -228,6 +230,25 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     diagram->AddOutputPort(output_names_[j], systems_[static_cast<std::size_t>(s)]->get_output_port(p).size());
   }
   for (int n : order) diagram->eval_order_.push_back(nodes[static_cast<std::size_t>(n)]);
+  // A node depends on the time alone when its block says its output is a function of
+  // the time and its declared inputs (LeafSystem::OutputDependsOnTimeAndInputsOnly) and
+  // every such input is connected to a node that depends on the time alone (not to a
+  // diagram input, not fixed). `order` has every node after the nodes it reads.
+  std::vector<bool> time_only(static_cast<std::size_t>(num_nodes), false);
+  for (int n : order) {
+    const auto [s, p] = nodes[static_cast<std::size_t>(n)];
+    const auto* leaf = dynamic_cast<const LeafSystem*>(systems_[static_cast<std::size_t>(s)].get());
+    if (leaf == nullptr || !leaf->OutputDependsOnTimeAndInputsOnly(p)) continue;
+    bool only_time = true;
+    for (int i = 0; only_time && i < leaf->num_input_ports(); ++i) {
+      if (!leaf->HasDirectFeedthrough(i, p)) continue;
+      const Diagram::InputSource& src = sources_[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)];
+      only_time = src.kind == Diagram::InputSource::Kind::kOutput &&
+                  time_only[static_cast<std::size_t>(first_node[static_cast<std::size_t>(src.system)] + src.index)];
+    }
+    time_only[static_cast<std::size_t>(n)] = only_time;
+  }
+  for (int n : order) diagram->time_only_nodes_.push_back(time_only[static_cast<std::size_t>(n)]);
   // EvalAllOutputs() computes only the outputs something reads: a subsystem input (with
   // or without feedthrough: derivatives and updates read inputs too) or a diagram
   // output. An unconnected output (e.g. a trajectory's jerk beside a jerk-free

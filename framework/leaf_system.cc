@@ -101,6 +101,13 @@ bool LeafSystem::HasDirectFeedthrough(int input, int output) const {
   return std::find(deps.inputs().begin(), deps.inputs().end(), input) != deps.inputs().end();
 }
 
+bool LeafSystem::OutputDependsOnTimeAndInputsOnly(int port) const {
+  get_output_port(port);  // range checks with a clear message
+  const PortDependencies& deps = output_dependencies_[static_cast<std::size_t>(port)];
+  if (deps.time_only()) return true;
+  return num_continuous_states() == 0 && num_discrete_states() == 0 && records_.empty();
+}
+
 std::string LeafSystem::DescribeContinuousState(int index) const {
   return "state '" + continuous_names_.at(static_cast<std::size_t>(index)) + "' (index " + std::to_string(index) +
          " of '" + GetPath() + "')";

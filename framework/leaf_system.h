@@ -50,6 +50,10 @@ class LeafSystem : public System {
 
   /// The function that computes output `port` (for Diagram's evaluation loop).
   const OutputCalc& get_output_calc(int port) const { return output_calcs_[static_cast<std::size_t>(port)]; }
+  /// Whether output `port` is a function of the time and of the inputs it declares
+  /// alone (PortDependencies): declared TimeOnly(), or the block has no state and no
+  /// records, so nothing in its context but the time and those inputs can change it.
+  bool OutputDependsOnTimeAndInputsOnly(int port) const;
 
  protected:
   explicit LeafSystem(std::string name);

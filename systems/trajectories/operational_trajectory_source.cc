@@ -7,13 +7,14 @@ namespace rled::trajectories {
 OperationalTrajectorySource::OperationalTrajectorySource(std::string name, OperationalTrajectory trajectory)
     : LeafSystem(std::move(name)), trajectory_(std::move(trajectory)) {
   // A function of time only: no output depends on an input (there are none), so the
-  // source never takes part in an algebraic loop.
-  DeclareOutputPort("position", 3, &OperationalTrajectorySource::CalcPosition, PortDependencies::StateOnly());
-  DeclareOutputPort("rotation", 9, &OperationalTrajectorySource::CalcRotation, PortDependencies::StateOnly());
-  DeclareOutputPort("twist", 6, &OperationalTrajectorySource::CalcTwist, PortDependencies::StateOnly());
+  // source never takes part in an algebraic loop; TimeOnly (its record is a cache) lets a
+  // diagram compute each output once per time.
+  DeclareOutputPort("position", 3, &OperationalTrajectorySource::CalcPosition, PortDependencies::TimeOnly());
+  DeclareOutputPort("rotation", 9, &OperationalTrajectorySource::CalcRotation, PortDependencies::TimeOnly());
+  DeclareOutputPort("twist", 6, &OperationalTrajectorySource::CalcTwist, PortDependencies::TimeOnly());
   DeclareOutputPort("acceleration", 6, &OperationalTrajectorySource::CalcAcceleration,
-                    PortDependencies::StateOnly());
-  DeclareOutputPort("jerk", 6, &OperationalTrajectorySource::CalcJerk, PortDependencies::StateOnly());
+                    PortDependencies::TimeOnly());
+  DeclareOutputPort("jerk", 6, &OperationalTrajectorySource::CalcJerk, PortDependencies::TimeOnly());
   cache_record_ = DeclareRecord(Cache{});
 }
 

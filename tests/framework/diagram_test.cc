@@ -1,8 +1,10 @@
 #include "rled/framework/diagram.h"
 
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -240,6 +242,125 @@ TEST(DiagramTest, InputsOfStatelessBlocksAreReadForDerivativesOnlyThroughTheirOu
   diagram->Publish(*context, /*per_step=*/true);
   EXPECT_EQ(logged_calls, 1);
   EXPECT_EQ(seen, 1.0);
+}
+
+// y = t, counting its calls; writes −1 first and throws when *fail is set (a calc that
+// fails half way). kTimeOnly and kStateOnly keep a record (as a trajectory's cache), so
+// only the declaration tells them apart; kStateless has neither state nor records.
+class TimeEcho final : public LeafSystem {
+ public:
+  enum class Kind { kStateless, kTimeOnly, kStateOnly };
+  TimeEcho(std::string name, Kind kind, int* calls, const bool* fail = nullptr) : LeafSystem(std::move(name)) {
+    if (kind != Kind::kStateless) DeclareRecord(0);
+    DeclareOutputPort("y", 1, [calls, fail](const Context& c, Eigen::Ref<Eigen::VectorXd> y) {
+      ++*calls;
+      y[0] = -1.0;
+      if (fail != nullptr && *fail) throw std::runtime_error("TimeEcho failed");
+      y[0] = c.get_time();
+    }, kind == Kind::kTimeOnly ? PortDependencies::TimeOnly() : PortDependencies::StateOnly());
+  }
+};
+
+// y = u, stateless and record-free, counting its calls.
+class CountingPassThrough final : public LeafSystem {
+ public:
+  CountingPassThrough(std::string name, int* calls) : LeafSystem(std::move(name)) {
+    DeclareInputPort("u", 1);
+    DeclareOutputPort("y", 1, [this, calls](const Context& c, Eigen::Ref<Eigen::VectorXd> y) {
+      ++*calls;
+      y = get_input_port(0).Eval(c);
+    });
+  }
+};
+
+// An output of the time alone (TimeOnly, or StateOnly in a block without state and
+// records) is computed once per time, and so is a stateless block fed only by such
+// outputs; anything fed by state, a record-keeping StateOnly block or a diagram input is
+// computed at every evaluation.
+TEST(DiagramTest, OutputsOfTheTimeAloneAreComputedOncePerTime) {
+  int stateless_calls = 0, after_stateless_calls = 0, time_only_calls = 0, state_only_calls = 0,
+      after_state_calls = 0, after_fixed_calls = 0;
+  DiagramBuilder builder("timed");
+  auto* stateless = builder.AddSystem<TimeEcho>("stateless", TimeEcho::Kind::kStateless, &stateless_calls);
+  auto* after_stateless = builder.AddSystem<CountingPassThrough>("after_stateless", &after_stateless_calls);
+  auto* time_only = builder.AddSystem<TimeEcho>("time_only", TimeEcho::Kind::kTimeOnly, &time_only_calls);
+  auto* state_only = builder.AddSystem<TimeEcho>("state_only", TimeEcho::Kind::kStateOnly, &state_only_calls);
+  auto* state = builder.AddSystem<TestIntegrator>("state", 1, 2.0);
+  auto* after_state = builder.AddSystem<CountingPassThrough>("after_state", &after_state_calls);
+  auto* after_fixed = builder.AddSystem<CountingPassThrough>("after_fixed", &after_fixed_calls);
+  std::vector<TestIntegrator*> sinks;
+  for (const char* name : {"sink_0", "sink_1", "sink_2", "sink_3", "sink_4"})
+    sinks.push_back(builder.AddSystem<TestIntegrator>(name, 1));
+  builder.Connect(*stateless, *after_stateless);
+  builder.Connect(*after_stateless, *sinks[0]);
+  builder.Connect(*time_only, *sinks[1]);
+  builder.Connect(*state_only, *sinks[2]);
+  builder.Connect(*state, *after_state);
+  builder.Connect(*after_state, *sinks[3]);
+  builder.Connect(*after_fixed, *sinks[4]);
+  builder.Connect(*time_only, *state);
+  builder.ExportInput(after_fixed->get_input_port(0), "u");
+  auto diagram = builder.Build();
+  auto context = diagram->CreateDefaultContext();
+  diagram->get_input_port(0).FixValue(context.get(), Eigen::VectorXd::Ones(1));
+  // Derivatives [x_state, sink_0..4] in the order the systems were added.
+  Eigen::VectorXd xdot(6);
+  context->SetTime(0.5);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  diagram->GetMutableSubsystemContext(*state, context.get()).get_mutable_continuous_state()[0] = 3.0;
+  diagram->get_input_port(0).FixValue(context.get(), Eigen::VectorXd::Constant(1, 4.0));
+  diagram->CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[1], 0.5);
+  EXPECT_EQ(xdot[2], 0.5);
+  EXPECT_EQ(xdot[3], 0.5);
+  EXPECT_EQ(xdot[4], 3.0) << "a stateless block fed by state sees the new state at the same time";
+  EXPECT_EQ(xdot[5], 4.0) << "a stateless block fed by a diagram input sees its new value at the same time";
+  EXPECT_EQ(stateless_calls, 1);
+  EXPECT_EQ(after_stateless_calls, 1);
+  EXPECT_EQ(time_only_calls, 1);
+  EXPECT_EQ(state_only_calls, 2);
+  EXPECT_EQ(after_state_calls, 2);
+  EXPECT_EQ(after_fixed_calls, 2);
+  context->SetTime(0.75);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[0], 0.75);
+  EXPECT_EQ(xdot[1], 0.75);
+  EXPECT_EQ(xdot[2], 0.75);
+  EXPECT_EQ(xdot[3], 0.75);
+  EXPECT_EQ(stateless_calls, 2);
+  EXPECT_EQ(time_only_calls, 2);
+  // Calling a port directly always computes.
+  EXPECT_EQ(stateless->get_output_port(0).Eval(diagram->GetSubsystemContext(*stateless, *context))[0], 0.75);
+  EXPECT_EQ(stateless_calls, 3);
+}
+
+// A time-only output whose calc failed half way is computed again at the same time: the
+// half-written value is never served.
+TEST(DiagramTest, AFailedOutputOfTheTimeAloneIsComputedAgainAtTheSameTime) {
+  int calls = 0;
+  bool fail = true;
+  DiagramBuilder builder("failing");
+  auto* echo = builder.AddSystem<TimeEcho>("echo", TimeEcho::Kind::kTimeOnly, &calls, &fail);
+  auto* sink = builder.AddSystem<TestIntegrator>("sink", 1);
+  builder.Connect(*echo, *sink);
+  auto diagram = builder.Build();
+  auto context = diagram->CreateDefaultContext();
+  Eigen::VectorXd xdot(1);
+  fail = false;
+  context->SetTime(0.25);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[0], 0.25);
+  // At another time the calc writes −1, then throws; back at 0.25 the buffer holds that
+  // −1, so it must be computed again.
+  fail = true;
+  context->SetTime(0.5);
+  EXPECT_THAT([&] { diagram->CalcTimeDerivatives(*context, xdot); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("TimeEcho failed")));
+  fail = false;
+  context->SetTime(0.25);
+  diagram->CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[0], 0.25);
+  EXPECT_EQ(calls, 3);
 }
 
 TEST(DiagramTest, ForeignContextIsRejectedNamingBothSystems) {
