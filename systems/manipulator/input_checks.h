@@ -22,6 +22,17 @@ void CheckWorkspace(const Chain& chain, const Workspace<S>& ws, const char* algo
   }
 }
 
+/// Whether every value of x is finite, without a branch per element: x_i · 0 is 0 for a
+/// finite x_i and NaN for ±∞ or NaN, so the sum is 0 exactly when all are finite. Every
+/// algorithm checks its arguments on every call; the loop that names the culprit runs
+/// only when this fails.
+template <class Derived>
+bool AllFinite(const Eigen::MatrixBase<Derived>& x) {
+  double probe = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) probe += ValueOf(x(i)) * 0.0;
+  return probe == 0.0;
+}
+
 template <class Derived>
 void CheckJointVector(const Chain& chain, const Eigen::MatrixBase<Derived>& x, const char* argument,
                       const char* algorithm) {
@@ -32,6 +43,7 @@ void CheckJointVector(const Chain& chain, const Eigen::MatrixBase<Derived>& x, c
     message << " but chain '" << chain.name() << "' has " << chain.num_joints() << " joints";
     throw std::invalid_argument(message.str());
   }
+  if (AllFinite(x)) return;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double value = ValueOf(x(i));
     if (!std::isfinite(value)) {
@@ -51,6 +63,7 @@ void CheckFiniteVector(const Eigen::MatrixBase<Derived>& x, Eigen::Index expecte
     message << algorithm << ": " << argument << " has size " << x.size() << " but must have size " << expected_size;
     throw std::invalid_argument(message.str());
   }
+  if (AllFinite(x)) return;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double value = ValueOf(x(i));
     if (!std::isfinite(value)) {

@@ -1,6 +1,7 @@
 #include "rled/systems/manipulator/rnea.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -103,7 +104,7 @@ TEST(RneaHandComputedTest, PendulumTorques) {
   EXPECT_NEAR(Rnea(chain, ws, zero, one, zero)[0], -2.0 * 9.81 * 0.5, 1e-12);
 }
 
-TEST(RneaErrorsTest, WrongSizeAndNanNameTheArgument) {
+TEST(RneaErrorsTest, WrongSizeNanAndInfinityNameTheArgument) {
   const Chain chain = paper_arm::MakeChain();
   Workspace<double> ws(chain);
   const JointVectord zero = JointVectord::Zero(6);
@@ -115,6 +116,16 @@ TEST(RneaErrorsTest, WrongSizeAndNanNameTheArgument) {
   EXPECT_THAT([&] { Rnea(chain, ws, zero, zero, nan); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::HasSubstr("Rnea: a[5] (joint 6 'j6' of chain 'paper arm') is nan")));
+  // Each infinity, and the largest finite values (whose products with 0 are still 0).
+  for (const double bad : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+    JointVectord infinite = zero;
+    infinite[0] = bad;
+    EXPECT_THAT([&] { Rnea(chain, ws, infinite, zero, zero); },
+                ::testing::ThrowsMessage<std::invalid_argument>(::testing::MatchesRegex(
+                    ".*Rnea: q\\[0\\] \\(joint 1 'j1' of chain 'paper arm'\\) is -?inf.*")));
+  }
+  const JointVectord huge = JointVectord::Constant(6, std::numeric_limits<double>::max());
+  EXPECT_NO_THROW(Rnea(chain, ws, zero, huge, zero));
 }
 
 }  // namespace
