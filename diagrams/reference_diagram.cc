@@ -36,6 +36,8 @@ std::vector<std::string> LogColumns() {
   add("i", 6);
   for (const char* name : {"p_d_x", "p_d_y", "p_d_z"}) names.push_back(name);
   add("R_d", 9);
+  for (const char* name : {"p_x", "p_y", "p_z"}) names.push_back(name);
+  add("R", 9);
   return names;
 }
 
@@ -257,7 +259,7 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario,
   // Everything timeseries.csv is made of.
   auto* signals = builder.AddSystem<Multiplexer>(
       "signals", std::vector<PortSpec>{{"q", 6}, {"qdot", 6}, {"q_d", 6}, {"qdot_d", 6}, {"s", 6}, {"beta_hat", 1},
-                                       {"v", 6}, {"i", 6}, {"p_d", 3}, {"R_d", 9}});
+                                       {"v", 6}, {"i", 6}, {"p_d", 3}, {"R_d", 9}, {"p", 3}, {"R", 9}});
   builder.Connect(arm->get_q_output_port(), signals->GetInputPort("q"));
   builder.Connect(arm->get_qdot_output_port(), signals->GetInputPort("qdot"));
   builder.Connect(ik->GetOutputPort("q_d"), signals->GetInputPort("q_d"));
@@ -270,6 +272,10 @@ ReferenceDiagram BuildReferenceDiagram(const Scenario& scenario,
   // second evaluation of the trajectory.
   builder.Connect(trajectory->get_position_output_port(), signals->GetInputPort("p_d"));
   builder.Connect(trajectory->get_rotation_output_port(), signals->GetInputPort("R_d"));
+  // The tool pose from the arm block, whose forward dynamics has the frames of q already,
+  // so that the end-effector errors need no kinematics of their own.
+  builder.Connect(arm->get_tool_position_output_port(), signals->GetInputPort("p"));
+  builder.Connect(arm->get_tool_rotation_output_port(), signals->GetInputPort("R"));
   auto* logger =
       builder.AddSystem<VectorLogger>("logger", ReferenceLogLayout::kSize, scenario.log_period_s, LogColumns());
   builder.Connect(signals->get_output_port(), logger->get_input_port());

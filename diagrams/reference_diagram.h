@@ -41,7 +41,9 @@ struct ReferenceLogLayout {
   static constexpr int kQ = 0, kQdot = 6, kQd = 12, kQdotD = 18, kS = 24, kBetaHat = 30, kV = 31, kCurrent = 37;
   /// The desired tool position p_Ed and rotation R_Ed (column-major), as the trajectory gave them.
   static constexpr int kPositionD = 43, kRotationD = 46;
-  static constexpr int kSize = 55;
+  /// The tool position p_E and rotation R_E (column-major) of the arm's q, from the arm block.
+  static constexpr int kPosition = 55, kRotation = 58;
+  static constexpr int kSize = 67;
 };
 
 /// The built diagram and its parts (owned by `diagram`).

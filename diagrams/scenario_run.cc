@@ -23,12 +23,10 @@ struct Columns {
 };
 
 // The raw log of the diagram → the timeseries with e, ‖·‖∞ and end-effector errors.
-VectorLog MakeTimeseries(const Scenario& scenario, const VectorLog& raw) {
+VectorLog MakeTimeseries(const VectorLog& raw) {
   using L = ReferenceLogLayout;
   VectorLog out(Columns::kSize, TimeseriesColumns());
   out.Reserve(raw.num_samples());
-  const manipulator::Chain chain = MakeRobot(scenario);
-  manipulator::Workspace<double> ws(chain);
   Eigen::VectorXd row(Columns::kSize);
   for (int k = 0; k < raw.num_samples(); ++k) {
     const double t = raw.time(k);
@@ -46,14 +44,13 @@ VectorLog MakeTimeseries(const Scenario& scenario, const VectorLog& raw) {
     row.segment<6>(Columns::kI) = x.segment<6>(L::kCurrent);
     row[Columns::kEInf] = e.cwiseAbs().maxCoeff();
     row[Columns::kSInf] = x.segment<6>(L::kS).cwiseAbs().maxCoeff();
-    // End effector against the desired pose (the paper's Figs. 8–9).
-    const manipulator::Placement<double>& tool = manipulator::ToolFrame(chain, ws, q);
-    const Eigen::Vector3d p_d = x.segment<3>(L::kPositionD);
-    const Eigen::Map<const Eigen::Matrix3d> R_d(x.data() + L::kRotationD);
-    row.segment<3>(Columns::kP) = tool.p;
+    // End effector against the desired pose (the paper's Figs. 8–9), both as logged.
+    const Eigen::Vector3d p = x.segment<3>(L::kPosition), p_d = x.segment<3>(L::kPositionD);
+    const Eigen::Map<const Eigen::Matrix3d> R(x.data() + L::kRotation), R_d(x.data() + L::kRotationD);
+    row.segment<3>(Columns::kP) = p;
     row.segment<3>(Columns::kPd) = p_d;
-    row[Columns::kPositionError] = 1e3 * (tool.p - p_d).norm();
-    for (int a = 0; a < 3; ++a) row[Columns::kAxisError + a] = (tool.R.col(a) - R_d.col(a)).norm();
+    row[Columns::kPositionError] = 1e3 * (p - p_d).norm();
+    for (int a = 0; a < 3; ++a) row[Columns::kAxisError + a] = (R.col(a) - R_d.col(a)).norm();
     row.segment<6>(Columns::kQdot) = x.segment<6>(L::kQdot);
     out.Append(t, row);
   }
@@ -170,7 +167,7 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
     simulator.AdvanceTo(scenario.duration_s);
   } catch (const SimulationError& e) {
     auto partial = std::make_shared<ScenarioResult>();
-    partial->timeseries = MakeTimeseries(scenario, built.logger->FindLog(diagram, simulator.get_context()));
+    partial->timeseries = MakeTimeseries(built.logger->FindLog(diagram, simulator.get_context()));
     partial->summary = Summarize(scenario, partial->timeseries);
     partial->summary.statistics = simulator.get_statistics();
     std::string message = e.what();
@@ -180,7 +177,7 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
     throw ScenarioRunError(message, e.time(), e.system_path(), std::move(partial));
   }
   ScenarioResult result;
-  result.timeseries = MakeTimeseries(scenario, built.logger->FindLog(diagram, simulator.get_context()));
+  result.timeseries = MakeTimeseries(built.logger->FindLog(diagram, simulator.get_context()));
   result.summary = Summarize(scenario, result.timeseries);
   result.summary.statistics = simulator.get_statistics();
   return result;

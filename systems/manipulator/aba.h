@@ -49,7 +49,7 @@ namespace internal {
 template <class S>
 void AbaInertiaPasses(const Chain& chain, Workspace<S>& ws, const char* algorithm) {
   const int n = ws.n;
-  ForwardKinematicsUnchecked(ws);
+  if (!FramesAreAtQ(ws)) ForwardKinematicsUnchecked(ws);
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     const JointConstantsOf<S>& joint = ws.joint[k];
@@ -176,25 +176,17 @@ void AbaBiasPasses(Workspace<S>& ws, const Eigen::MatrixBase<Dt>& tau, Friction 
   }
 }
 
-/// The passes above on ws.q, ws.v and τ into ws.joint_acceleration; runs
-/// ForwardKinematicsUnchecked first (so the frames of ForwardKinematics are filled too),
-/// except when nothing has changed the frames since this workspace's last Aba at the same
-/// q (bit for bit; double only): then the q-only passes are skipped, and the frames are
-/// still those of q. The kinematics invalidate that (ws.aba_inertia_valid).
+/// The passes above on ws.q, ws.v and τ into ws.joint_acceleration; fills the frames of
+/// ForwardKinematics too. What is already there for q (bit for bit; double only) is not
+/// computed again: the frames (ws.frames_valid, e.g. after ForwardKinematics at q), and
+/// the q-only passes when they were computed from those frames (ws.aba_inertia_valid,
+/// which ForwardKinematics clears).
 template <class S, class Dt>
 void AbaUnchecked(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Dt>& tau, Friction friction,
                   const char* algorithm) {
-  bool inertias_current = false;
-  if constexpr (std::is_same_v<S, double>) {
-    inertias_current = ws.aba_inertia_valid;
-    for (int i = 0; inertias_current && i < ws.n; ++i) inertias_current = ws.aba_inertia_q[i] == ws.q[i];
-  }
-  if (!inertias_current) {
-    AbaInertiaPasses(chain, ws, algorithm);  // its kinematics clear aba_inertia_valid
-    if constexpr (std::is_same_v<S, double>) {
-      ws.aba_inertia_q = ws.q;
-      ws.aba_inertia_valid = true;
-    }
+  if (!(ws.aba_inertia_valid && FramesAreAtQ(ws))) {
+    AbaInertiaPasses(chain, ws, algorithm);
+    ws.aba_inertia_valid = true;
   }
   AbaBiasPasses(ws, tau, friction);
 }

@@ -2,6 +2,7 @@
 /// Forward kinematics of every frame of the chain (MODEL.md §1).
 
 #include <cmath>
+#include <type_traits>
 
 #include "rled/systems/manipulator/chain.h"
 #include "rled/systems/manipulator/input_checks.h"
@@ -16,6 +17,10 @@ namespace internal {
 template <class S>
 void ForwardKinematicsUnchecked(Workspace<S>& ws) {
   ws.aba_inertia_valid = false;  // the frames move (aba.h)
+  if constexpr (std::is_same_v<S, double>) {
+    ws.frames_q = ws.q;
+    ws.frames_valid = true;
+  }
   // The trig first, in its own loop: it does not depend on the chain of products below,
   // so the processor overlaps it instead of waiting on each frame.
   std::array<S, kMaxJoints> sines, cosines;
@@ -89,7 +94,7 @@ void ForwardKinematicsUnchecked(Workspace<S>& ws) {
 /// The tool frame only, into ws.tool_frame; ws.q must hold q. Nothing else is stored.
 template <class S>
 void ToolFrameUnchecked(Workspace<S>& ws) {
-  ws.aba_inertia_valid = false;  // the tool frame moves (aba.h)
+  ws.frames_valid = false;  // the tool frame moves alone
   const int n = ws.n;
   std::array<S, kMaxJoints> sines, cosines;
   SinCosArray(ws.q.data(), n, sines.data(), cosines.data());
@@ -147,6 +152,18 @@ void ToolFrameUnchecked(Workspace<S>& ws) {
     }
   }
   ComposeFixed(joint_frame, ws.tool_rotation, ws.tool_in_last_joint.p, ws.tool_frame);
+}
+
+/// Whether ws holds ForwardKinematics' frames at ws.q (bit for bit; double only).
+template <class S>
+bool FramesAreAtQ(const Workspace<S>& ws) {
+  if constexpr (std::is_same_v<S, double>) {
+    bool same = ws.frames_valid;
+    for (int i = 0; same && i < ws.n; ++i) same = ws.frames_q[i] == ws.q[i];
+    return same;
+  } else {
+    return false;
+  }
 }
 
 template <class S, class Derived>

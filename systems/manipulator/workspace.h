@@ -87,7 +87,7 @@ struct Workspace {
       z_axis_form = z_axis_form && c.axis_kind == AxisKind::kZ && link_ok && (i == 0 || c.placement_is_identity);
     }
     gravity = chain_in.gravity().cast<S>();
-    q = v = a = tau = gravity_torques = joint_acceleration = aba_inertia_q = relative_q =
+    q = v = a = tau = gravity_torques = joint_acceleration = frames_q = relative_q =
         JointVector<S>::Zero(n);
     mass_matrix = coriolis_matrix = cholesky_factor = JointMatrix<S>::Zero(n, n);
     jacobian = jacobian_dot = jacobian_ddot = Jacobian<S>::Zero(6, n);
@@ -127,6 +127,11 @@ struct Workspace {
   std::array<Placement<S>, kMaxJoints> link_frames;   ///< link frame i (DH frame i)
   Placement<S> tool_frame;                            ///< the tool frame
   std::array<Vector3<S>, kMaxJoints> axis;            ///< z_i: joint i's axis in the base frame
+  /// The q of the frames above and whether they all belong to it (double only):
+  /// ForwardKinematics sets both, ToolFrame (which moves tool_frame alone) clears the flag.
+  /// Aba, and whoever wants the frames at q, may skip the kinematics when it is set.
+  JointVector<S> frames_q;
+  bool frames_valid = false;
 
   // ComputeJacobian and its derivatives (base frame, reference point = tool point):
   Jacobian<S> jacobian, jacobian_dot, jacobian_ddot;
@@ -169,10 +174,8 @@ struct Workspace {
   /// Link i's own inertia I_i = [A [h]×; [h]×ᵀ m 1]: A about the base origin, h = m c.
   std::array<Matrix3<S>, kMaxJoints> link_angular;
   std::array<Vector3<S>, kMaxJoints> link_first_moment;
-  /// The q at which Aba last computed the q-only quantities above (aba.h), and whether
-  /// they and the frames of ForwardKinematics still belong to it: ForwardKinematics and
-  /// ToolFrame, which move the frames, clear the flag.
-  JointVector<S> aba_inertia_q;
+  /// Whether the q-only quantities above were computed from the frames the workspace
+  /// holds now (aba.h): Aba sets it, ForwardKinematics clears it.
   bool aba_inertia_valid = false;
 };
 

@@ -50,6 +50,8 @@ ArmDynamics::ArmDynamics(std::string name, Chain chain, const Eigen::VectorXd& i
   DeclareOutputPort("q", n, &ArmDynamics::CalcQ, PortDependencies::StateOnly());
   DeclareOutputPort("qdot", n, &ArmDynamics::CalcQdot, PortDependencies::StateOnly());
   DeclareOutputPort("qddot", n, &ArmDynamics::CalcQddot, PortDependencies::OnInputs({0, 1}));
+  DeclareOutputPort("tool_position", 3, &ArmDynamics::CalcToolPosition, PortDependencies::StateOnly());
+  DeclareOutputPort("tool_rotation", 9, &ArmDynamics::CalcToolRotation, PortDependencies::StateOnly());
   DeclareContinuousState(x0, StateNames(n));
   // The workspace lives in the context (one per thread); it points at chain_, which
   // lives as long as this block.
@@ -77,6 +79,24 @@ void ArmDynamics::CalcQ(const Context& context, Eigen::Ref<Eigen::VectorXd> q) c
 
 void ArmDynamics::CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> qdot) const {
   qdot = context.get_continuous_state().tail(num_joints());
+}
+
+const Placement<double>& ArmDynamics::EvalToolFrame(const Context& context) const {
+  // The forward dynamics leaves the frames of q in the workspace, and takes them from
+  // there if the kinematics ran first: the tool pose costs nothing beside q̈.
+  Workspace<double>& ws = context.get_mutable_record<AccelerationCache>(acceleration_record_).ws;
+  const auto q = context.get_continuous_state().head(num_joints());
+  ws.q = q;
+  if (!internal::FramesAreAtQ(ws)) ForwardKinematics(chain_, ws, q);
+  return ws.tool_frame;
+}
+
+void ArmDynamics::CalcToolPosition(const Context& context, Eigen::Ref<Eigen::VectorXd> position) const {
+  position = EvalToolFrame(context).p;
+}
+
+void ArmDynamics::CalcToolRotation(const Context& context, Eigen::Ref<Eigen::VectorXd> rotation) const {
+  rotation = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(EvalToolFrame(context).R.data());
 }
 
 const JointVectord& ArmDynamics::EvalAcceleration(const Context& context) const {

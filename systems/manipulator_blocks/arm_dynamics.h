@@ -29,17 +29,21 @@ struct ArmDynamicsOptions {
 /// with M including the rotor inertias on its diagonal (the chain's rotor_inertia).
 ///
 ///              ┌──────────────────┐
-///   tau  ───▶  │                  │ ───▶ q      (depends on state only)
-///              │   ArmDynamics    │ ───▶ qdot   (depends on state only)
-///   w_R  ───▶  │  state: q, q̇     │ ───▶ qddot  (direct feedthrough from tau and w_R)
+///   tau  ───▶  │                  │ ───▶ q              (depends on state only)
+///              │   ArmDynamics    │ ───▶ qdot           (depends on state only)
+///   w_R  ───▶  │  state: q, q̇     │ ───▶ qddot          (direct feedthrough from tau and w_R)
+///              │                  │ ───▶ tool_position  (depends on state only)
+///              │                  │ ───▶ tool_rotation  (depends on state only)
 ///              └──────────────────┘
 ///
-/// Ports, each of num_joints() entries, in this order:
-///   inputs  0 "tau"   joint torque (N·m), from the motors (K_t i)
-///           1 "w_R"   joint torque disturbance (N·m), MODEL.md §4: [1 … 1]ᵀ sin 10t
-///   outputs 0 "q"     joint angles (rad)
-///           1 "qdot"  joint velocities (rad/s)
-///           2 "qddot" joint accelerations (rad/s²), the same q̈ as the state derivative
+/// Ports, in this order (joint vectors of num_joints() entries):
+///   inputs  0 "tau"            joint torque (N·m), from the motors (K_t i)
+///           1 "w_R"            joint torque disturbance (N·m), MODEL.md §4: [1 … 1]ᵀ sin 10t
+///   outputs 0 "q"              joint angles (rad)
+///           1 "qdot"           joint velocities (rad/s)
+///           2 "qddot"          joint accelerations (rad/s²), the same q̈ as the state derivative
+///           3 "tool_position"  p_E (m, base frame), the forward kinematics of q (3)
+///           4 "tool_rotation"  R_E, column-major (9)
 /// State: [q; q̇], named "q_1" … "q_n", "qdot_1" … "qdot_n" (1-based as in MODEL.md).
 ///
 /// q̈ is computed by manipulator::ForwardDynamics (the articulated-body algorithm) in a
@@ -63,6 +67,8 @@ class ArmDynamics final : public LeafSystem {
   const OutputPort& get_q_output_port() const { return get_output_port(0); }
   const OutputPort& get_qdot_output_port() const { return get_output_port(1); }
   const OutputPort& get_qddot_output_port() const { return get_output_port(2); }
+  const OutputPort& get_tool_position_output_port() const { return get_output_port(3); }
+  const OutputPort& get_tool_rotation_output_port() const { return get_output_port(4); }
 
   /// Sets q and q̇ in `context` (this block's context).
   void SetState(Context* context, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -77,6 +83,10 @@ class ArmDynamics final : public LeafSystem {
   void CalcQ(const Context& context, Eigen::Ref<Eigen::VectorXd> q) const;
   void CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> qdot) const;
   void CalcQddot(const Context& context, Eigen::Ref<Eigen::VectorXd> qddot) const;
+  void CalcToolPosition(const Context& context, Eigen::Ref<Eigen::VectorXd> position) const;
+  void CalcToolRotation(const Context& context, Eigen::Ref<Eigen::VectorXd> rotation) const;
+  // The tool frame at the context's q, from the workspace when its frames are those of q.
+  const Placement<double>& EvalToolFrame(const Context& context) const;
   void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override;
   void CheckSpeed(const Context& context) const;
   // q̈ at the context's state and inputs, into the context's workspace.

@@ -78,12 +78,20 @@ TEST_P(ForwardDynamicsTest, AbaAtAnUnchangedQEqualsAFreshWorkspaceBitForBit) {
   const int n = chain_.num_joints();
   const JointVectord q = testing::RandomJointVector(rng, n, 3.1);
   const JointVectord other_q = testing::RandomJointVector(rng, n, 3.1);
+  // Kinematics at q first: Aba then takes its frames.
+  ForwardKinematics(chain_, ws_, q);
+  EXPECT_FALSE(ws_.aba_inertia_valid);
   Aba(chain_, ws_, q, testing::RandomJointVector(rng, n, 2.0), testing::RandomJointVector(rng, n, 50.0));
   EXPECT_TRUE(ws_.aba_inertia_valid);
+  // Whether the next Aba at q may skip its q-only passes.
+  auto kept_for_q = [&] { return ws_.aba_inertia_valid && ws_.frames_valid && ws_.frames_q == q; };
   auto fresh = [&](const JointVectord& v, const JointVectord& tau) {
     Workspace<double> ws(chain_);
     return JointVectord(Aba(chain_, ws, q, v, tau));
   };
+  EXPECT_EQ(Aba(chain_, ws_, q, JointVectord::Ones(n), JointVectord::Ones(n)),
+            fresh(JointVectord::Ones(n), JointVectord::Ones(n)))
+      << "after ForwardKinematics at q";
   for (int trial = 0; trial < 6; ++trial) {
     const JointVectord v = testing::RandomJointVector(rng, n, 2.0);
     const JointVectord tau = testing::RandomJointVector(rng, n, 50.0);
@@ -96,7 +104,7 @@ TEST_P(ForwardDynamicsTest, AbaAtAnUnchangedQEqualsAFreshWorkspaceBitForBit) {
       default: break;
     }
     // The RNEA's relative placements are not ForwardKinematics' frames: they leave them.
-    EXPECT_EQ(ws_.aba_inertia_valid, trial < 2 || trial == 3) << "trial " << trial;
+    EXPECT_EQ(kept_for_q(), trial < 2 || trial == 3) << "trial " << trial;
     const JointVectord a = Aba(chain_, ws_, q, v, tau);
     EXPECT_EQ(a, fresh(v, tau)) << "trial " << trial;
     Workspace<double> frames(chain_);

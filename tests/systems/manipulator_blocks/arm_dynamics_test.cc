@@ -63,6 +63,36 @@ TEST_F(ArmDynamicsTest, PortsAndDependencies) {
     EXPECT_TRUE(arm_.HasDirectFeedthrough(input, 2));
   }
   EXPECT_EQ(arm_.DescribeContinuousState(7), "state 'qdot_2' (index 7 of 'arm')");
+  // The tool pose depends on q only.
+  EXPECT_EQ(arm_.get_tool_position_output_port().size(), 3);
+  EXPECT_EQ(arm_.get_tool_rotation_output_port().size(), 9);
+  for (int input = 0; input < 2; ++input) {
+    EXPECT_FALSE(arm_.HasDirectFeedthrough(input, 3));
+    EXPECT_FALSE(arm_.HasDirectFeedthrough(input, 4));
+  }
+}
+
+// The tool pose outputs are the closed-form ToolFrame of q, whether they are asked before
+// or after q̈ (which leaves the frames of q in the block's workspace), and they follow a
+// new state.
+TEST_F(ArmDynamicsTest, ToolPoseIsTheKinematicsOfQInEitherOrder) {
+  const Chain chain = paper_arm::MakeChain();
+  Workspace<double> ws(chain);
+  arm_.get_torque_input_port().FixValue(context_.get(), VectorXd::Zero(6));
+  arm_.get_disturbance_input_port().FixValue(context_.get(), VectorXd::Zero(6));
+  for (int trial = 0; trial < 6; ++trial) {
+    const VectorXd q = Random6(rng_, 3.0);
+    arm_.SetState(context_.get(), q, Random6(rng_, 2.0));
+    if (trial % 2 == 1) Qddot();
+    VectorXd p(3), R(9);
+    arm_.get_tool_position_output_port().Calc(*context_, p);
+    arm_.get_tool_rotation_output_port().Calc(*context_, R);
+    if (trial % 2 == 0) Qddot();
+    const Placement<double>& expected = ToolFrame(chain, ws, q);
+    EXPECT_LT((p - expected.p).cwiseAbs().maxCoeff(), 1e-15) << "trial " << trial;
+    EXPECT_LT((Eigen::Map<const Eigen::Matrix3d>(R.data()) - expected.R).cwiseAbs().maxCoeff(), 1e-15)
+        << "trial " << trial;
+  }
 }
 
 TEST_F(ArmDynamicsTest, AccelerationIsForwardDynamicsWithFrictionAndDisturbance) {
