@@ -15,6 +15,15 @@ const InputPort& LeafSystem::DeclareInputPort(std::string name, int size) {
 }
 
 const InputPort& LeafSystem::DeclarePublishOnlyInputPort(std::string name, int size) {
+  // No output may depend on it: a diagram would not compute what it reads for
+  // derivatives and updates, and the output would see the value of the last publish.
+  for (int port = 0; port < num_output_ports(); ++port) {
+    if (output_dependencies_[static_cast<std::size_t>(port)].all_inputs()) {
+      throw std::invalid_argument("DeclarePublishOnlyInputPort: input '" + name + "' of '" + get_name() +
+                                  "' cannot be read by publishes only: output '" + get_output_port(port).get_name() +
+                                  "', declared before it, depends on every input (declare its dependencies)");
+    }
+  }
   return AddInputPort(std::move(name), size, /*read_by_publish_only=*/true);
 }
 
@@ -30,6 +39,17 @@ const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, Outp
                                   "' depends on input " + std::to_string(input) + ", but only " +
                                   std::to_string(num_input_ports()) +
                                   " inputs are declared so far (declare inputs first)");
+    }
+  }
+  // A publish-only input is not computed for derivatives and updates (DeclarePublishOnlyInputPort).
+  for (int input = 0; input < num_input_ports(); ++input) {
+    const InputPort& port = get_input_port(input);
+    if (!port.read_by_publish_only()) continue;
+    const auto& listed = depends_on.inputs();
+    if (depends_on.all_inputs() || std::find(listed.begin(), listed.end(), input) != listed.end()) {
+      throw std::invalid_argument("DeclareOutputPort: output '" + name + "' of '" + get_name() + "' depends on input '" +
+                                  port.get_name() + "', which only publishes read (DeclarePublishOnlyInputPort)" +
+                                  (depends_on.all_inputs() ? "; declare the output's dependencies without it" : ""));
     }
   }
   const OutputPort& port = AddOutputPort(std::move(name), size);

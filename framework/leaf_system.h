@@ -63,8 +63,9 @@ class LeafSystem : public System {
   /// A vector input that only this system's publish handlers read (a logger's, a
   /// monitor's): in a diagram, the outputs it alone needs are then computed for publish
   /// events only, not for every derivative evaluation. No output may depend on it
-  /// (declare the outputs' dependencies without it), and derivatives and updates must
-  /// not read it: they would see the value of the last publish.
+  /// (declare the outputs' dependencies without it; a declaration that breaks this, in
+  /// either order, throws std::invalid_argument naming both ports), and derivatives and
+  /// updates must not read it: they would see the value of the last publish.
   const InputPort& DeclarePublishOnlyInputPort(std::string name, int size);
 
   /// A vector output of `size` elements whose value `calc` writes.

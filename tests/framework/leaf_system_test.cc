@@ -140,6 +140,19 @@ class BadDeclarations final : public LeafSystem {
       DeclareOutputPort("y", 1, [](const Context&, Eigen::Ref<Eigen::VectorXd>) {}, PortDependencies::OnInputs({3}));
     }
     if (which == 4) DeclareContinuousState(Eigen::Vector2d::Zero(), {"only_one"});
+    auto calc = [](const Context&, Eigen::Ref<Eigen::VectorXd>) {};
+    if (which >= 5 && which <= 6) DeclarePublishOnlyInputPort("logged", 1);
+    if (which == 5) DeclareOutputPort("y", 1, calc);  // every input by default
+    if (which == 6) DeclareOutputPort("y", 1, calc, PortDependencies::OnInputs({0, 1}));
+    if (which == 7) {
+      DeclareOutputPort("y", 1, calc);
+      DeclarePublishOnlyInputPort("logged", 1);
+    }
+    if (which == 8) {  // allowed: the output does not read the publish-only input
+      DeclarePublishOnlyInputPort("logged", 1);
+      DeclareOutputPort("y", 1, calc, PortDependencies::OnInputs({0}));
+      DeclareOutputPort("z", 1, calc, PortDependencies::StateOnly());
+    }
   }
 };
 
@@ -149,6 +162,18 @@ TEST(LeafSystemDeclarationTest, MistakesAreNamed) {
   EXPECT_THAT([] { BadDeclarations(2); }, ThrowsMessage<std::invalid_argument>(HasSubstr("'bad' has period -1")));
   EXPECT_THAT([] { BadDeclarations(3); }, ThrowsMessage<std::invalid_argument>(HasSubstr("depends on input 3")));
   EXPECT_THAT([] { BadDeclarations(4); }, ThrowsMessage<std::invalid_argument>(HasSubstr("gives 1 names for 2 states")));
+  // No output may depend on an input that only publishes read, in either order.
+  EXPECT_THAT([] { BadDeclarations(5); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "output 'y' of 'bad' depends on input 'logged', which only publishes read "
+                  "(DeclarePublishOnlyInputPort); declare the output's dependencies without it")));
+  EXPECT_THAT([] { BadDeclarations(6); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("output 'y' of 'bad' depends on input 'logged'")));
+  EXPECT_THAT([] { BadDeclarations(7); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "input 'logged' of 'bad' cannot be read by publishes only: output 'y', declared before it, "
+                  "depends on every input")));
+  EXPECT_NO_THROW(BadDeclarations(8));
 }
 
 TEST(PeriodicTimeTest, EventTimesAreExactMultiples) {
