@@ -246,15 +246,9 @@ void SolveInPlace(const double* a, sunindextype n, const sunindextype* pivots, d
     const double u2 = b[k - 2];
     b[k - 3] -= c2[k - 3] * u2;
     b[k - 3] /= c3[k - 3];
-    const double u3 = b[k - 3];
-    for (sunindextype i = 0; i < k - 3; ++i) {
-      double bi = b[i];
-      bi -= c0[i] * u0;
-      bi -= c1[i] * u1;
-      bi -= c2[i] * u2;
-      bi -= c3[i] * u3;
-      b[i] = bi;
-    }
+    const double* c[4] = {c0, c1, c2, c3};
+    const double u[4] = {u0, u1, u2, b[k - 3]};
+    SubtractStepsOf<4>(c, u, 0, k - 3, b);
   }
   for (; k >= 0; --k) {
     const double* __restrict c = a + k * n;
