@@ -233,7 +233,7 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
   // A node depends on the time alone when its block says its output is a function of
   // the time and its declared inputs (LeafSystem::OutputDependsOnTimeAndInputsOnly) and
   // every such input is connected to a node that depends on the time alone (not to a
-  // diagram input, not fixed). `order` has every node after the nodes it reads.
+  // diagram input). `order` has every node after the nodes it reads.
   std::vector<bool> time_only(static_cast<std::size_t>(num_nodes), false);
   for (int n : order) {
     const auto [s, p] = nodes[static_cast<std::size_t>(n)];

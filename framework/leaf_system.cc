@@ -33,6 +33,14 @@ const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, Outp
     throw std::invalid_argument("DeclareOutputPort: output '" + name + "' of '" + get_name() +
                                 "' has no calc function");
   }
+  // A publish-only input is not computed for derivatives and updates, so no output may
+  // depend on it (DeclarePublishOnlyInputPort).
+  auto reject_publish_only = [&](int input, const char* advice) {
+    if (!get_input_port(input).read_by_publish_only()) return;
+    throw std::invalid_argument("DeclareOutputPort: output '" + name + "' of '" + get_name() + "' depends on input '" +
+                                get_input_port(input).get_name() +
+                                "', which only publishes read (DeclarePublishOnlyInputPort)" + advice);
+  };
   for (int input : depends_on.inputs()) {
     if (input < 0 || input >= num_input_ports()) {
       throw std::invalid_argument("DeclareOutputPort: output '" + name + "' of '" + get_name() +
@@ -40,16 +48,11 @@ const OutputPort& LeafSystem::DeclareOutputPort(std::string name, int size, Outp
                                   std::to_string(num_input_ports()) +
                                   " inputs are declared so far (declare inputs first)");
     }
+    reject_publish_only(input, "");
   }
-  // A publish-only input is not computed for derivatives and updates (DeclarePublishOnlyInputPort).
-  for (int input = 0; input < num_input_ports(); ++input) {
-    const InputPort& port = get_input_port(input);
-    if (!port.read_by_publish_only()) continue;
-    const auto& listed = depends_on.inputs();
-    if (depends_on.all_inputs() || std::find(listed.begin(), listed.end(), input) != listed.end()) {
-      throw std::invalid_argument("DeclareOutputPort: output '" + name + "' of '" + get_name() + "' depends on input '" +
-                                  port.get_name() + "', which only publishes read (DeclarePublishOnlyInputPort)" +
-                                  (depends_on.all_inputs() ? "; declare the output's dependencies without it" : ""));
+  if (depends_on.all_inputs()) {
+    for (int input = 0; input < num_input_ports(); ++input) {
+      reject_publish_only(input, "; declare the output's dependencies without it");
     }
   }
   const OutputPort& port = AddOutputPort(std::move(name), size);
