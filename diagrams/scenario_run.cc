@@ -7,9 +7,8 @@
 
 #include "rled/diagrams/reference_diagram.h"
 #include "rled/framework/integrators/integrator_factory.h"
-#include "rled/systems/manipulator/forward_kinematics.h"
 #include "rled/systems/manipulator/inverse_kinematics.h"
-#include "rled/systems/manipulator/workspace.h"
+#include "rled/systems/manipulator/types.h"
 
 namespace rled::diagrams {
 namespace {

@@ -158,9 +158,7 @@ void ToolFrameUnchecked(Workspace<S>& ws) {
 template <class S>
 bool FramesAreAtQ(const Workspace<S>& ws) {
   if constexpr (std::is_same_v<S, double>) {
-    bool same = ws.frames_valid;
-    for (int i = 0; same && i < ws.n; ++i) same = ws.frames_q[i] == ws.q[i];
-    return same;
+    return KeptForCurrentQ(ws.frames_valid, ws.frames_q, ws);
   } else {
     return false;
   }

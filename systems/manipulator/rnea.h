@@ -24,9 +24,7 @@ namespace internal {
 template <class S>
 void RelativePlacements(Workspace<S>& ws) {
   if constexpr (std::is_same_v<S, double>) {
-    bool same = ws.relative_valid;
-    for (int i = 0; same && i < ws.n; ++i) same = ws.relative_q[i] == ws.q[i];
-    if (same) return;
+    if (KeptForCurrentQ(ws.relative_valid, ws.relative_q, ws)) return;
   }
   std::array<S, kMaxJoints> sines, cosines;
   SinCosArray(ws.q.data(), ws.n, sines.data(), cosines.data());

@@ -179,4 +179,16 @@ struct Workspace {
   bool aba_inertia_valid = false;
 };
 
+namespace internal {
+
+/// Whether what a workspace kept for `kept_q` (when `kept` is set) belongs to ws.q, bit
+/// for bit: the check of every result kept between calls (frames_q, relative_q).
+template <class S>
+bool KeptForCurrentQ(bool kept, const JointVector<S>& kept_q, const Workspace<S>& ws) {
+  for (int i = 0; kept && i < ws.n; ++i) kept = kept_q[i] == ws.q[i];
+  return kept;
+}
+
+}  // namespace internal
+
 }  // namespace rled::manipulator
