@@ -180,6 +180,22 @@ TEST(DiagramTest, UnreadOutputsAreNotComputedForDerivatives) {
   EXPECT_EQ(unread_calls, 1);
 }
 
+// `diagram` has one integrator fed by a source counting `integrated_calls`, and a
+// PublishOnlyReader (into `seen`) fed by a source counting `logged_calls`: the derivative
+// evaluation computes only the integrator's source, the publish the logged one.
+void ExpectTheLoggedSourceComputedOnlyForPublishing(const Diagram& diagram, const int& logged_calls,
+                                                    const int& integrated_calls, const double& seen) {
+  auto context = diagram.CreateDefaultContext();
+  Eigen::VectorXd xdot(1);
+  diagram.CalcTimeDerivatives(*context, xdot);
+  EXPECT_EQ(xdot[0], 1.0);
+  EXPECT_EQ(integrated_calls, 1);
+  EXPECT_EQ(logged_calls, 0);
+  diagram.Publish(*context, /*per_step=*/true);
+  EXPECT_EQ(logged_calls, 1);
+  EXPECT_EQ(seen, 1.0);
+}
+
 // Reads its input only when it publishes (as a logger does).
 class PublishOnlyReader final : public LeafSystem {
  public:
@@ -203,15 +219,7 @@ TEST(DiagramTest, OutputsReadOnlyByPublishOnlyInputsAreNotComputedForDerivatives
   auto diagram = builder.Build();
   EXPECT_TRUE(reader->get_input_port(0).read_by_publish_only());
   EXPECT_FALSE(integrator->get_input_port(0).read_by_publish_only());
-  auto context = diagram->CreateDefaultContext();
-  Eigen::VectorXd xdot(1);
-  diagram->CalcTimeDerivatives(*context, xdot);
-  EXPECT_EQ(xdot[0], 1.0);
-  EXPECT_EQ(integrated_calls, 1);
-  EXPECT_EQ(logged_calls, 0);
-  diagram->Publish(*context, /*per_step=*/true);
-  EXPECT_EQ(logged_calls, 1);
-  EXPECT_EQ(seen, 1.0);
+  ExpectTheLoggedSourceComputedOnlyForPublishing(*diagram, logged_calls, integrated_calls, seen);
 }
 
 // A stateless block reads its inputs only for its outputs and publishes: what feeds a
@@ -233,15 +241,7 @@ TEST(DiagramTest, InputsOfStatelessBlocksAreReadForDerivativesOnlyThroughTheirOu
   builder.Connect(*to_integrator, *integrator);
   auto diagram = builder.Build();
   EXPECT_FALSE(to_logger->get_input_port(0).read_by_publish_only());
-  auto context = diagram->CreateDefaultContext();
-  Eigen::VectorXd xdot(1);
-  diagram->CalcTimeDerivatives(*context, xdot);
-  EXPECT_EQ(xdot[0], 1.0);
-  EXPECT_EQ(integrated_calls, 1);
-  EXPECT_EQ(logged_calls, 0);
-  diagram->Publish(*context, /*per_step=*/true);
-  EXPECT_EQ(logged_calls, 1);
-  EXPECT_EQ(seen, 1.0);
+  ExpectTheLoggedSourceComputedOnlyForPublishing(*diagram, logged_calls, integrated_calls, seen);
 }
 
 // y = t, counting its calls; writes −1 first and throws when *fail is set (a calc that
