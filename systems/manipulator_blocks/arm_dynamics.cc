@@ -87,8 +87,22 @@ const Placement<double>& ArmDynamics::EvalToolFrame(const Context& context) cons
   Workspace<double>& ws = context.get_mutable_record<AccelerationCache>(acceleration_record_).ws;
   const auto q = context.get_continuous_state().head(num_joints());
   ws.q = q;
-  if (!internal::FramesAreAtQ(ws)) ForwardKinematics(chain_, ws, q);
+  if (!internal::FramesAreAtQ(ws)) {
+    try {
+      ForwardKinematics(chain_, ws, q);
+    } catch (const std::exception& e) {
+      ThrowRunError(context, e);
+    }
+  }
   return ws.tool_frame;
+}
+
+void ArmDynamics::ThrowRunError(const Context& context, const std::exception& cause) const {
+  // A non-finite state or a mass matrix that is not positive definite: an outcome of the
+  // run (e.g. divergence), not a bug of the caller.
+  throw SimulationError("ArmDynamics '" + GetPath() + "' at t = " + std::to_string(context.get_time()) +
+                            " s: " + cause.what(),
+                        context.get_time(), GetPath());
 }
 
 void ArmDynamics::CalcToolPosition(const Context& context, Eigen::Ref<Eigen::VectorXd> position) const {
@@ -116,11 +130,7 @@ const JointVectord& ArmDynamics::EvalAcceleration(const Context& context) const 
   try {
     cache.qddot = ForwardDynamics(chain_, cache.ws, x.head(n), x.tail(n), tau_net, options_.friction);
   } catch (const std::exception& e) {
-    // A non-finite state or a mass matrix that is not positive definite: an outcome of
-    // the run (e.g. divergence), not a bug of the caller.
-    throw SimulationError("ArmDynamics '" + GetPath() + "' at t = " + std::to_string(context.get_time()) +
-                              " s: " + e.what(),
-                          context.get_time(), GetPath());
+    ThrowRunError(context, e);
   }
   cache.x = x;
   cache.tau_net = tau_net;

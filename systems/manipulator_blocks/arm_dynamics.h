@@ -1,5 +1,6 @@
 #pragma once
 
+#include <exception>
 #include <string>
 
 #include <Eigen/Core>
@@ -87,6 +88,8 @@ class ArmDynamics final : public LeafSystem {
   void CalcToolRotation(const Context& context, Eigen::Ref<Eigen::VectorXd> rotation) const;
   // The tool frame at the context's q, from the workspace when its frames are those of q.
   const Placement<double>& EvalToolFrame(const Context& context) const;
+  // `cause` (from the manipulator math) as an rled::SimulationError naming the block and time.
+  [[noreturn]] void ThrowRunError(const Context& context, const std::exception& cause) const;
   void DoCalcTimeDerivatives(const Context& context, Eigen::Ref<Eigen::VectorXd> derivatives) const override;
   void CheckSpeed(const Context& context) const;
   // q̈ at the context's state and inputs, into the context's workspace.

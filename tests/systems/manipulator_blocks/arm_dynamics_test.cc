@@ -275,6 +275,22 @@ TEST(ArmDynamicsGuardTest, RunawaySpeedStopsTheRunNamingTheJoint) {
   }
 }
 
+// A non-finite q (a run that diverged) stops the run with an error naming the block, the
+// time and the joint, from the tool pose outputs as from q̈.
+TEST_F(ArmDynamicsTest, NonFiniteQNamesTheBlockTimeAndJointInEveryOutput) {
+  VectorXd q = Random6(rng_, 1.0);
+  q[2] = std::nan("");
+  arm_.SetState(context_.get(), q, VectorXd::Zero(6));
+  arm_.get_torque_input_port().FixValue(context_.get(), VectorXd::Zero(6));
+  arm_.get_disturbance_input_port().FixValue(context_.get(), VectorXd::Zero(6));
+  const auto names_it = ::testing::ThrowsMessage<SimulationError>(
+      ::testing::ContainsRegex("ArmDynamics 'arm' at t = 0\\.0+ s: .*q\\[2\\] \\(joint 3 .*\\) is nan"));
+  VectorXd out(9);
+  EXPECT_THAT([&] { arm_.get_tool_position_output_port().Calc(*context_, out.head(3)); }, names_it);
+  EXPECT_THAT([&] { arm_.get_tool_rotation_output_port().Calc(*context_, out); }, names_it);
+  EXPECT_THAT([&] { Qddot(); }, names_it);
+}
+
 TEST(ArmDynamicsConstructionTest, BadArgumentsNameTheBlock) {
   EXPECT_THAT([] { ArmDynamics("a", paper_arm::MakeChain(), VectorXd::Zero(5)); },
               ::testing::ThrowsMessage<std::invalid_argument>(
