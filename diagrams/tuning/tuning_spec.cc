@@ -467,10 +467,11 @@ void ValidateTuningSpec(const TuningSpec& spec) {
   }
 }
 
-TuningProblem ParseTuningYaml(const std::string& text, const std::string& file_name) {
+TuningProblem ParseTuningYaml(const std::string& text, const std::string& file_name, const std::string& directory) {
   TuningProblem problem;
   diagrams::ScenarioYamlOptions options;
   options.ignored_keys = {"tuning"};
+  options.directory = directory;
   problem.scenario = diagrams::ParseScenarioYaml(text, file_name, diagrams::PaperScenario(), options);
   problem.spec = DefaultTuningSpec();
   const YAML::Node root = YAML::Load(text);  // valid: ParseScenarioYaml read it
@@ -494,7 +495,8 @@ TuningProblem LoadTuningFile(const std::string& path) {
   if (!in) throw std::invalid_argument("cannot read the tuning file '" + path + "'");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return ParseTuningYaml(buffer.str(), std::filesystem::path(path).filename().string());
+  return ParseTuningYaml(buffer.str(), std::filesystem::path(path).filename().string(),
+                         std::filesystem::absolute(path).parent_path().string());
 }
 
 std::string TuningSpecToYaml(const TuningSpec& spec) {

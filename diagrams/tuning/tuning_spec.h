@@ -110,7 +110,12 @@ struct TuningProblem {
 
 /// Parses the scenario (every key but `tuning`) and its `tuning:` section (absent:
 /// DefaultTuningSpec()); keys the section leaves out keep DefaultTuningSpec()'s values.
-TuningProblem ParseTuningYaml(const std::string& text, const std::string& file_name = "<tuning>");
+/// A relative robot.file or motors.file is taken from `directory`
+/// (diagrams::ScenarioYamlOptions::directory; empty: the working directory).
+TuningProblem ParseTuningYaml(const std::string& text, const std::string& file_name = "<tuning>",
+                              const std::string& directory = {});
+/// Reads the file at `path`; as for LoadScenarioFile, relative robot and motors files are
+/// found beside it, so every shipped scenario is a tuning file as it stands.
 TuningProblem LoadTuningFile(const std::string& path);
 
 /// The spec as a `tuning:` YAML section (ParseTuningYaml reads it back).

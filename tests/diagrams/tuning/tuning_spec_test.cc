@@ -1,6 +1,8 @@
 // The `tuning:` section of scenario files: what it reads, and its errors (file:line: key).
 #include "rled/diagrams/tuning/tuning_spec.h"
 
+#include <filesystem>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -96,6 +98,32 @@ TEST(TuningSpecTest, ShippedExamplesParse) {
     SCOPED_TRACE(file);
     const TuningProblem p = LoadTuningFile(std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios/" + file);
     EXPECT_NO_THROW(Evaluator(p.scenario, p.spec));
+  }
+}
+
+// A scenario naming its robot and motors files by relative paths reads as a tuning file
+// from any working directory: the files are found beside it, as LoadScenarioFile finds them.
+TEST(TuningSpecTest, ArmScenariosFindTheirRobotFilesBesideThem) {
+  for (const char* file : {"diagrams/scenarios/ur5.yaml", "diagrams/scenarios/panda.yaml", "tests/diagrams/data/myarm.yaml"}) {
+    SCOPED_TRACE(file);
+    const std::string path = std::string(RLED_SOURCE_DIR) + "/" + file;
+    const TuningProblem p = LoadTuningFile(path);
+    EXPECT_EQ(diagrams::ScenarioToYaml(p.scenario), diagrams::ScenarioToYaml(diagrams::LoadScenarioFile(path)));
+    EXPECT_TRUE(std::filesystem::path(p.scenario.robot.file).is_absolute()) << p.scenario.robot.file;
+    EXPECT_NO_THROW(Evaluator(p.scenario, p.spec));
+  }
+  // Parsed from text, the directory is the caller's; none given, the working directory
+  // (the test's is the build tree, which has no myarm.urdf).
+  const std::string data = std::string(RLED_SOURCE_DIR) + "/tests/diagrams/data";
+  const std::string text =
+      "robot: {file: myarm.urdf, base: base_link, tip: tool0}\nmotors: {file: myarm_motors.yaml}\n"
+      "trajectory: {kind: joint, via: [[0, 0, 0, 0, 0, 0], [0.1, 0, 0, 0, 0, 0]], durations: [1]}\n";
+  EXPECT_EQ(ParseTuningYaml(text, "t.yaml", data).scenario.robot.file, data + "/myarm.urdf");
+  try {
+    ParseTuningYaml(text, "t.yaml");
+    ADD_FAILURE() << "myarm.urdf found in the working directory";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), MatchesRegex("t\\.yaml:1: robot\\.file 'myarm\\.urdf': myarm\\.urdf: cannot open the file.*"));
   }
 }
 
