@@ -1,11 +1,19 @@
-// `rled tune` end to end: the built binary on the short tuning scenario.
+// `rled tune` end to end: the built binary on the short tuning scenario and on every
+// shipped arm's scenario.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -20,8 +28,10 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
+using ::testing::Not;
 
 using rled::testing::RunCommand;
 using rled::testing::TempDir;
@@ -35,7 +45,7 @@ std::string ReadFile(const fs::path& path) {
   return s.str();
 }
 
-// The history.csv row of evaluation `n` (1-based) as fields.
+// The history.csv row of evaluation `n` (1-based; 0: the header) as fields.
 std::vector<std::string> Row(const std::string& csv, int n) {
   std::istringstream in(csv);
   std::string line;
@@ -48,15 +58,74 @@ std::vector<std::string> Row(const std::string& csv, int n) {
   return fields;
 }
 
-TEST(RledTuneTest, WritesEveryFileAndBestYamlSimulatesToTheReportedCost) {
-  const fs::path dir = TempDir("tune_short");
+// The index of history.csv's column `name`.
+std::size_t Column(const std::string& csv, const std::string& name) {
+  const std::vector<std::string> header = Row(csv, 0);
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw std::runtime_error("history.csv has no column '" + name + "'");
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+// What `rled tune` printed: "rled tune: scenario 'NAME', N evaluations (REASON), ...",
+// "  start: cost C", "  best:  cost C at evaluation K: key = value ...".
+struct TuneRun {
+  std::string output;
+  std::string scenario_name, stop_reason;
+  int evaluations = 0, best_evaluation = 0;
+  double start_cost = 0.0, best_cost = 0.0;
+  bool best_feasible = false;
+  std::vector<std::pair<std::string, double>> best;  // the printed gains, in spec order
+};
+
+// Runs `rled tune SCENARIO --out DIR ARGUMENTS --quiet` (exit status 0 asserted).
+TuneRun Tune(const std::string& scenario, const fs::path& dir, const std::string& arguments) {
+  TuneRun run;
+  const int status = RunCommand(std::string(RLED_BINARY) + " tune " + scenario + " --out " + dir.string() + " " +
+                                    arguments + " --quiet",
+                                &run.output);
+  EXPECT_EQ(status, 0) << run.output;
+  std::smatch m;
+  if (std::regex_search(run.output, m, std::regex("rled tune: scenario '([^']*)', ([0-9]+) evaluations \\(([a-z]+)\\)"))) {
+    run.scenario_name = m[1];
+    run.evaluations = std::stoi(m[2]);
+    run.stop_reason = m[3];
+  }
+  if (std::regex_search(run.output, m, std::regex("\n  start: cost ([^ \n]+)"))) run.start_cost = std::stod(m[1]);
+  if (std::regex_search(run.output, m, std::regex("\n  best:  cost ([^ \n]+)( \\(infeasible\\))? at evaluation ([0-9]+):([^\n]*)"))) {
+    run.best_cost = std::stod(m[1]);
+    run.best_feasible = !m[2].matched;
+    run.best_evaluation = std::stoi(m[3]);
+    const std::string gains = m[4];
+    const std::regex pair(" ([^ =]+) = ([^ ]+)");
+    for (auto it = std::sregex_iterator(gains.begin(), gains.end(), pair); it != std::sregex_iterator(); ++it) {
+      run.best.emplace_back((*it)[1], std::stod((*it)[2]));
+    }
+  }
+  EXPECT_FALSE(run.scenario_name.empty()) << "no summary line in\n" << run.output;
+  return run;
+}
+
+// `rled simulate DIR/best.yaml`, its timeseries.csv reduced by the spec's cost: what the
+// tuner's evaluation of those gains must have been.
+double CostOfSimulating(const fs::path& dir, const rled::tuning::TuningSpec& spec) {
+  const fs::path sim = dir / "sim";
   std::string out;
-  ASSERT_EQ(RunCommand(std::string(RLED_BINARY) + " tune " + ShortTune() + " --out " + dir.string() +
-                    " --threads 2 --max-evals 15 --quiet",
-                &out),
+  EXPECT_EQ(RunCommand(std::string(RLED_BINARY) + " simulate " + (dir / "best.yaml").string() + " --out " +
+                           sim.string() + " --no-figures --quiet",
+                       &out),
             0)
       << out;
-  EXPECT_THAT(out, MatchesRegex("(.|\n)*rled tune: scenario 'short', 15 evaluations(.|\n)*best:  cost (.|\n)*"));
+  const rled::diagrams::Scenario tuned = rled::diagrams::LoadScenarioFile((dir / "best.yaml").string());
+  rled::diagrams::ScenarioResult result;
+  result.timeseries = rled::VectorLog::ReadCsv((sim / "timeseries.csv").string());
+  result.summary = rled::diagrams::Summarize(tuned, result.timeseries);
+  return rled::tuning::ComputeCost(spec, tuned, result).cost;
+}
+
+TEST(RledTuneTest, WritesEveryFileAndBestYamlSimulatesToTheReportedCost) {
+  const fs::path dir = TempDir("tune_short");
+  const TuneRun run = Tune(ShortTune(), dir, "--threads 2 --max-evals 15");
+  EXPECT_THAT(run.output, MatchesRegex("(.|\n)*rled tune: scenario 'short', 15 evaluations(.|\n)*best:  cost (.|\n)*"));
   for (const char* f : {"history.csv", "best.yaml", "report.md", "convergence.csv"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
@@ -73,62 +142,86 @@ TEST(RledTuneTest, WritesEveryFileAndBestYamlSimulatesToTheReportedCost) {
   EXPECT_THAT(report, HasSubstr("| peak |v_6| (V), V_max 24 |"));
 
   // The best row's cost, against `rled simulate best.yaml` reduced by the same cost.
-  const std::string best_line = out.substr(out.find("at evaluation ") + 14);
-  const int best = std::stoi(best_line);
-  const double reported = std::stod(Row(history, best)[7]);
-  const fs::path sim = dir / "sim";
-  ASSERT_EQ(RunCommand(std::string(RLED_BINARY) + " simulate " + (dir / "best.yaml").string() + " --out " + sim.string() +
-                    " --no-figures --quiet",
-                &out),
-            0)
-      << out;
-  const rled::tuning::TuningProblem p = rled::tuning::LoadTuningFile(ShortTune());
-  const rled::diagrams::Scenario tuned = rled::diagrams::LoadScenarioFile((dir / "best.yaml").string());
-  rled::diagrams::ScenarioResult result;
-  result.timeseries = rled::VectorLog::ReadCsv((sim / "timeseries.csv").string());
-  result.summary = rled::diagrams::Summarize(tuned, result.timeseries);
-  const double again = rled::tuning::ComputeCost(p.spec, tuned, result).cost;
+  const double reported = std::stod(Row(history, run.best_evaluation)[Column(history, "cost")]);
+  const double again = CostOfSimulating(dir, rled::tuning::LoadTuningFile(ShortTune()).spec);
   EXPECT_NEAR(again, reported, 1e-9 * reported);
 }
 
-// A 7-joint arm from its robot files (diagrams/scenarios/panda.yaml, shortened): the tuner,
-// its report and the tuned file follow the robot's n, and best.yaml runs with its robot
-// files found from wherever it is written.
-TEST(RledTuneTest, TunesAnArmFromItsRobotFiles) {
-  const fs::path dir = TempDir("tune_panda");
-  const fs::path scenario = dir / "panda_tune.yaml";
-  {
-    std::ofstream file(scenario);
-    file << ReadFile(std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios/panda.yaml")
-         << "duration_s: 2\nsteady_from_s: 1\n"
-         << "tuning:\n  parameters:\n    controller.lambda: {min: 2, max: 40}\n"
-            "    controller.phi: {min: 1.0e-3, max: 1, log: true}\n  cost:\n    ise_joint: 1\n";
+// Every shipped arm (docs/robots.md, "The shipped arms"), and the worked example of a
+// user's own arm, tuned from its scenario file as it stands: the file has no tuning
+// section, so the spec is DefaultTuningSpec() (λ, Φ, γ; cost ise_joint; peak voltage), on
+// a small budget. The commands and their results are docs/robots.md's "Tuned gains" table.
+// A case is a path under the source tree; its name is the file's stem.
+class RledTuneArmTest : public ::testing::TestWithParam<std::string> {};
+
+constexpr int kArmBudget = 24;
+
+TEST_P(RledTuneArmTest, BeatsThePaperGainsWithinTheBoundsAndBestYamlReproducesTheCost) {
+  const std::string path = std::string(RLED_SOURCE_DIR) + "/" + GetParam();
+  const rled::tuning::TuningProblem problem = rled::tuning::LoadTuningFile(path);
+  const rled::tuning::TuningSpec& spec = problem.spec;
+  const int n = static_cast<int>(problem.scenario.motors.R.size());  // one motor per joint
+  const fs::path dir = TempDir("tune_arm_" + fs::path(path).stem().string());
+  const TuneRun run = Tune(path, dir, "--threads 2 --searches 2 --no-figures --max-evals " + std::to_string(kArmBudget));
+  EXPECT_EQ(run.scenario_name, problem.scenario.name);
+
+  // The stop as reported: the whole budget, or a local phase converged early (docs/tuning.md).
+  if (run.stop_reason == "budget") {
+    EXPECT_EQ(run.evaluations, kArmBudget);
+  } else {
+    EXPECT_EQ(run.stop_reason, "converged");
+    EXPECT_LE(run.evaluations, kArmBudget);
   }
-  // The shipped file's relative robot paths point beside it; this copy lives elsewhere.
-  std::string text = ReadFile(scenario);
-  for (const std::string name : {"panda.urdf", "panda_motors.yaml"}) {
-    const std::string relative = "../robots/" + name;
-    text.replace(text.find(relative), relative.size(), std::string(RLED_SOURCE_DIR) + "/diagrams/robots/" + name);
+  const std::string history = ReadFile(dir / "history.csv");
+  EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), run.evaluations + 1);
+
+  // The start is the scenario's own gains (the paper's); the best is the feasible
+  // evaluation of lowest cost, and these arms' paper gains are not their best. The
+  // printed costs have 6 digits, history.csv's every digit.
+  const std::size_t cost = Column(history, "cost"), feasible = Column(history, "feasible");
+  ASSERT_EQ(Row(history, 1)[1], "start");
+  const double start = std::stod(Row(history, 1)[cost]);
+  const double best = std::stod(Row(history, run.best_evaluation)[cost]);
+  EXPECT_NEAR(run.start_cost, start, 5e-6 * start);
+  EXPECT_NEAR(run.best_cost, best, 5e-6 * best);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int k = 1; k <= run.evaluations; ++k) {
+    const std::vector<std::string> row = Row(history, k);
+    if (row[feasible] == "1") lowest = std::min(lowest, std::stod(row[cost]));
   }
-  std::ofstream(scenario) << text;
-  std::string out;
-  ASSERT_EQ(RunCommand(std::string(RLED_BINARY) + " tune " + scenario.string() + " --out " + (dir / "t").string() +
-                    " --threads 2 --max-evals 12 --quiet",
-                &out),
-            0)
-      << out;
-  EXPECT_THAT(out, MatchesRegex("(.|\n)*rled tune: scenario 'panda', [0-9]+ evaluations(.|\n)*"));
-  // The paper's λ = 10, Φ = 0.01 is not this arm's best: the tuner must find a lower cost.
-  const double start = std::stod(out.substr(out.find("start: cost ") + 12));
-  const double best = std::stod(out.substr(out.find("best:  cost ") + 12));
-  EXPECT_LT(best, 0.5 * start);
-  EXPECT_THAT(ReadFile(dir / "t" / "report.md"), HasSubstr("| peak |v_7| (V), V_max 48 |"));
-  ASSERT_EQ(RunCommand(std::string(RLED_BINARY) + " simulate " + (dir / "t" / "best.yaml").string() + " --out " +
-                    (dir / "sim").string() + " --no-figures --quiet",
-                &out),
-            0)
-      << out;
+  EXPECT_TRUE(run.best_feasible);
+  EXPECT_EQ(best, lowest);
+  EXPECT_LT(best, start);
+
+  // The printed gains are best.yaml's, each within its bounds.
+  const rled::diagrams::Scenario tuned = rled::diagrams::LoadScenarioFile((dir / "best.yaml").string());
+  ASSERT_EQ(run.best.size(), spec.parameters.size()) << run.output;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const rled::tuning::TunedParameter& p = spec.parameters[i];
+    const double value = rled::diagrams::GetScenarioNumber(tuned, p.key);
+    EXPECT_EQ(run.best[i].first, p.key);
+    EXPECT_NEAR(run.best[i].second, value, 1e-5 * std::abs(value)) << p.key;  // printed with 6 digits
+    EXPECT_GE(value, p.min) << p.key;
+    EXPECT_LE(value, p.max) << p.key;
+  }
+
+  // The report has a row per joint of this arm, and no more.
+  const std::string report = ReadFile(dir / "report.md");
+  EXPECT_THAT(report, ContainsRegex("\\| peak \\|v_" + std::to_string(n) + "\\| \\(V\\), V_max [0-9.e+]+ \\|"));
+  EXPECT_THAT(report, Not(HasSubstr("|v_" + std::to_string(n + 1) + "|")));
+
+  // best.yaml, written away from the scenario, finds the robot files and simulates to the
+  // reported cost (the runs are the same computation: docs/tuning.md).
+  EXPECT_NEAR(CostOfSimulating(dir, spec), best, 1e-9 * best);
 }
+
+INSTANTIATE_TEST_SUITE_P(Arms, RledTuneArmTest,
+                         ::testing::Values("diagrams/scenarios/paper_urdf.yaml", "diagrams/scenarios/puma560.yaml",
+                                           "diagrams/scenarios/kr6r700.yaml", "diagrams/scenarios/ur5.yaml",
+                                           "diagrams/scenarios/panda.yaml", "tests/diagrams/data/myarm.yaml"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return fs::path(info.param).stem().string();
+                         });
 
 TEST(RledTuneTest, BadInputFailsBeforeAnySimulation) {
   const fs::path dir = TempDir("tune_bad");
