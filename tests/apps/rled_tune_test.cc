@@ -85,13 +85,15 @@ TuneRun Tune(const std::string& scenario, const fs::path& dir, const std::string
                                 &run.output);
   EXPECT_EQ(status, 0) << run.output;
   std::smatch m;
-  if (std::regex_search(run.output, m, std::regex("rled tune: scenario '([^']*)', ([0-9]+) evaluations \\(([a-z]+)\\)"))) {
+  const std::regex summary("rled tune: scenario '([^']*)', ([0-9]+) evaluations \\(([a-z]+)\\)");
+  if (std::regex_search(run.output, m, summary)) {
     run.scenario_name = m[1];
     run.evaluations = std::stoi(m[2]);
     run.stop_reason = m[3];
   }
   if (std::regex_search(run.output, m, std::regex("\n  start: cost ([^ \n]+)"))) run.start_cost = std::stod(m[1]);
-  if (std::regex_search(run.output, m, std::regex("\n  best:  cost ([^ \n]+)( \\(infeasible\\))? at evaluation ([0-9]+):([^\n]*)"))) {
+  const std::regex best("\n  best:  cost ([^ \n]+)( \\(infeasible\\))? at evaluation ([0-9]+):([^\n]*)");
+  if (std::regex_search(run.output, m, best)) {
     run.best_cost = std::stod(m[1]);
     run.best_feasible = !m[2].matched;
     run.best_evaluation = std::stoi(m[3]);
@@ -162,8 +164,10 @@ TEST_P(RledTuneArmTest, BeatsThePaperGainsWithinTheBoundsAndBestYamlReproducesTh
   const rled::tuning::TuningSpec& spec = problem.spec;
   const int n = static_cast<int>(problem.scenario.motors.R.size());  // one motor per joint
   const fs::path dir = TempDir("tune_arm_" + fs::path(path).stem().string());
-  const TuneRun run = Tune(path, dir, "--threads 2 --searches 2 --no-figures --max-evals " + std::to_string(kArmBudget));
+  const TuneRun run =
+      Tune(path, dir, "--threads 2 --searches 2 --no-figures --max-evals " + std::to_string(kArmBudget));
   EXPECT_EQ(run.scenario_name, problem.scenario.name);
+  ASSERT_GT(run.best_evaluation, 0) << run.output;
 
   // The stop as reported: the whole budget, or a local phase converged early (docs/tuning.md).
   if (run.stop_reason == "budget") {
