@@ -40,7 +40,7 @@ std::shared_ptr<const manipulator::IkSolver> MakeIkSolver(const Scenario& scenar
                                 " joints: an operational path needs 6 (redundancy resolution is not supported yet);"
                                 " give a joint-space path (trajectory.kind: joint)");
   }
-  return std::make_shared<manipulator::NumericIkSolver>(chain);
+  return std::make_shared<manipulator::LevenbergMarquardtIkSolver>(chain);
 }
 
 }  // namespace rled::diagrams

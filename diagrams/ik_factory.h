@@ -16,8 +16,9 @@ namespace rled::diagrams {
 /// paper's model (robot.model "paper", no file, no chain of its own) gets
 /// paper_arm::MakeInverseKinematics(); any other 6-joint chain OpwInverseKinematics when it
 /// has an ortho-parallel base and a spherical wrist, else UrInverseKinematics when it is of
-/// the UR class, else the numeric solver (manipulator::NumericIkSolver). A chain of another size has no IK for an operational
-/// path: std::invalid_argument naming the robot and its joints.
+/// the UR class, else the numeric solver (manipulator::LevenbergMarquardtIkSolver, seeded by
+/// the IK block with its unwrap reference). A chain of another size has no IK for an
+/// operational path: std::invalid_argument naming the robot and its joints.
 std::shared_ptr<const manipulator::IkSolver> MakeIkSolver(const Scenario& scenario, const manipulator::Chain& chain);
 
 /// Whether the scenario's arm is the paper's built-in model, whose IK is the geometric method

@@ -4,6 +4,7 @@ rled_add_library(manipulator
     chain.cc
     denavit_hartenberg.cc
     ik_path_tracker.cc
+    ik_solver.cc
     inverse_kinematics.cc
     ipopt_solve_mutex.cc
     levenberg_marquardt_ik.cc

@@ -16,10 +16,14 @@ namespace rled::manipulator {
 // What one evaluation computed, and for which (t, inputs, discrete state).
 struct JointSpaceReference::Cache {
   using Key = JointSpaceReferenceTable::Key;
-  explicit Cache(const Chain& chain) : ws(chain) {}
+  Cache(const Chain& chain, std::shared_ptr<const IkSolver> ik) : ws(chain), ik_scratch(std::move(ik)) {}
   bool valid = false;
   Key key = Key::Zero();
   Workspace<double> ws;
+  // The solver's scratch for this context. Each context's record is a copy of the block's
+  // initial one (DeclareRecord), and a copied IkScratch makes a fresh scratch, so no two
+  // contexts share one.
+  IkScratch ik_scratch;
   Vector6d q = Vector6d::Zero();
   JointVectord seed = JointVectord::Zero(6);
   JointVectord solution = JointVectord::Zero(6);
@@ -83,7 +87,7 @@ JointSpaceReference::JointSpaceReference(std::string name, Chain chain, std::sha
   }
   DeclareDiscreteState(reference);
   DeclarePeriodicDiscreteUpdate(options_.unwrap_period, 0.0, &JointSpaceReference::UpdateReference);
-  cache_record_ = DeclareRecord(Cache(chain_));
+  cache_record_ = DeclareRecord(Cache(chain_, ik_));
 }
 
 void JointSpaceReference::Fail(const Context& context, const std::string& cause) const {
@@ -147,7 +151,7 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
     cache.seed.setZero();
   }
   std::string why;
-  if (!ik_->Solve(pose, cache.seed, cache.solution, why)) Fail(context, why);
+  if (!ik_->Solve(pose, cache.seed, cache.ik_scratch.get(), cache.solution, why)) Fail(context, why);
   const JointVectord& solution = cache.solution;
   if (reference[0] != 0.0) {
     for (int j = 0; j < 6; ++j) cache.q[j] = reference[1 + j] + WrapAngle(solution[j] - reference[1 + j]);

@@ -264,7 +264,10 @@ class FakeSolver final : public IkSolver {
   explicit FakeSolver(int n, bool fail = false) : n_(n), fail_(fail) {}
   int num_joints() const override { return n_; }
   std::string Describe() const override { return "fake"; }
-  bool Solve(const Eigen::Isometry3d&, const JointVectord& seed, JointVectord& q, std::string& why) const override {
+
+ protected:
+  bool DoSolve(const Eigen::Isometry3d&, const JointVectord& seed, Scratch*, JointVectord& q,
+               std::string& why) const override {
     last_seed = seed;
     if (fail_) {
       why = "the fake solver fails";
@@ -273,6 +276,8 @@ class FakeSolver final : public IkSolver {
     q = JointVectord::Constant(n_, 0.25);
     return true;
   }
+
+ public:
   mutable JointVectord last_seed;
 
  private:
