@@ -1,6 +1,6 @@
 # Tests of diagrams/: scenario files, the reference diagram and its runs.
 foreach(name scenario_yaml_test reference_diagram_test scenario_run_test desired_motion_table_test
-             n_joint_diagram_test arm_scenarios_test arm_energy_test)
+             n_joint_diagram_test arm_scenarios_test arm_energy_test numeric_ik_arm_test)
   rled_add_test(${name} SOURCES ${name}.cc LIBS rled::diagrams GTest::gmock)
   target_compile_definitions(${name} PRIVATE RLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -55,3 +55,12 @@ foreach(name arm_dynamics_test joint_space_reference_test)
     SOURCES ${name}.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
     LIBS rled::manipulator_blocks rled::trajectories GTest::gmock)
 endforeach()
+# The IK block with the numeric solver runs on a URDF arm (tests/diagrams/data).
+target_link_libraries(joint_space_reference_test PRIVATE rled::parsers)
+target_compile_definitions(joint_space_reference_test PRIVATE RLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The IK block's solvers on a URDF arm of no closed-form class (tests/diagrams/data).
+rled_add_test(ik_solver_test
+  SOURCES ik_solver_test.cc ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cc
+  LIBS rled::manipulator rled::parsers GTest::gmock)
+target_compile_definitions(ik_solver_test PRIVATE RLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -14,6 +15,7 @@
 #include "rled/systems/manipulator/jacobian_derivatives.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/workspace.h"
+#include "rled/systems/parsers/load_robot.h"
 #include "rled/systems/trajectories/operational_trajectory.h"
 #include "rled/tests/support/allocation_counter.h"
 
@@ -313,6 +315,200 @@ TEST(JointSpaceReferenceSolverTest, TheSolverIsSeededWithTheUnwrapReferenceAndIt
   EXPECT_THAT([] { JointSpaceReference("r", paper_arm::MakeChain(), std::make_shared<FakeSolver>(7)); },
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
                   "JointSpaceReference 'r': the IK solver (fake) has 7 joints, the chain 6")));
+}
+
+// The block with the numeric solver (LevenbergMarquardtIkSolver) on a 6-joint arm of no
+// closed-form class (tests/diagrams/data/offset_wrist.urdf), along a tool path made from a
+// known joint path q*(t): x_d = FK(q*), ẋ_d = J q̇*, ẍ_d = J q̈* + J̇ q̇*, so q_d = q* is the
+// truth. The path swings joint 1 by ±0.9 rad, so the unwrap reference (the seed) moves.
+class NumericJointSpaceReferenceTest : public ::testing::Test {
+ protected:
+  NumericJointSpaceReferenceTest()
+      : chain_(parsers::LoadRobot(std::string(RLED_SOURCE_DIR) + "/tests/diagrams/data/offset_wrist.urdf",
+                                  "base_link", "tool0")
+                   .chain),
+        solver_(std::make_shared<LevenbergMarquardtIkSolver>(chain_)),
+        block_("ik", chain_, solver_, Options()),
+        context_(block_.CreateDefaultContext()),
+        ws_(chain_) {}
+
+  static Vector6d QStar(double t, int derivative = 0) {
+    static const Vector6d centre = (Vector6d() << 0.0, 0.4, 1.5, 0.2, 1.5, 0.0).finished();
+    static const Vector6d amplitude = (Vector6d() << 0.9, 0.3, 0.4, 0.5, 0.3, 0.6).finished();
+    static const Vector6d omega = (Vector6d() << 1.0, 1.3, 0.9, 1.7, 1.1, 2.0).finished();
+    Vector6d q;
+    for (int j = 0; j < 6; ++j) {
+      const double phase = omega[j] * t + 0.3 * j;
+      const double w = std::pow(omega[j], derivative);
+      switch (derivative % 4) {
+        case 0: q[j] = (derivative == 0 ? centre[j] : 0.0) + amplitude[j] * w * std::sin(phase); break;
+        case 1: q[j] = amplitude[j] * w * std::cos(phase); break;
+        case 2: q[j] = -amplitude[j] * w * std::sin(phase); break;
+        default: q[j] = -amplitude[j] * w * std::cos(phase); break;
+      }
+    }
+    return q;
+  }
+  static JointSpaceReferenceOptions Options() {
+    JointSpaceReferenceOptions options;
+    options.unwrap_period = 0.1;  // the scenarios' ik.unwrap_period_s
+    options.initial_reference = QStar(0.0);
+    return options;
+  }
+  // Fixes `context`'s inputs to the path at t and sets its time.
+  void FixAt(Context* context, double t) {
+    const Vector6d q = QStar(t), qd = QStar(t, 1), qdd = QStar(t, 2);
+    const Jacobiand Jd = ComputeJacobianTimeDerivative(chain_, ws_, q, qd);
+    const Jacobiand J = ws_.jacobian;
+    const Eigen::Isometry3d pose = ws_.tool_frame.ToIsometry();
+    const Eigen::Matrix3d R = pose.linear();
+    context->SetTime(t);
+    block_.GetInputPort("position").FixValue(context, pose.translation());
+    block_.GetInputPort("rotation").FixValue(context, Eigen::Map<const VectorXd>(R.data(), 9));
+    block_.GetInputPort("twist").FixValue(context, VectorXd(J * qd));
+    block_.GetInputPort("acceleration").FixValue(context, VectorXd(J * qdd + Jd * qd));
+  }
+  VectorXd Out(const Context& context, const char* name) {
+    VectorXd y(6);
+    block_.GetOutputPort(name).Calc(context, y);
+    return y;
+  }
+  void Update(Context* context) {
+    VectorXd next = context->get_discrete_state();
+    block_.CalcDiscreteUpdate(*context, next);
+    context->SetDiscreteState(next);
+  }
+
+  Chain chain_;
+  std::shared_ptr<const LevenbergMarquardtIkSolver> solver_;
+  JointSpaceReference block_;
+  std::unique_ptr<Context> context_;
+  Workspace<double> ws_;
+};
+
+// q_d is q*(t) to 1e-10 rad with FK(q_d) the pose to 1e-10; q̇_d and q̈_d are the central
+// differences of q_d and q̇_d (h = 1e-4 s; their error h²/6 · |q⃛| is below 1e-8), and
+// the truth q̇*, q̈*. The reference moves (updates every 0.1 s) without moving q_d.
+TEST_F(NumericJointSpaceReferenceTest, TracksTheGeneratingPathAndItsDerivatives) {
+  EXPECT_THAT(block_.ik_solver().Describe(), ::testing::HasSubstr("Levenberg"));
+  const double h = 1e-4;
+  double worst_q = 0.0, worst_pose = 0.0, worst_qd = 0.0, worst_qdd = 0.0, worst_truth = 0.0;
+  int moves = 0;
+  for (int k = 0; k <= 60; ++k) {
+    const double t = 0.1 * k;
+    FixAt(context_.get(), t);
+    const VectorXd reference = context_->get_discrete_state();
+    Update(context_.get());
+    if (context_->get_discrete_state() != reference) ++moves;
+    const double te = t + 0.05;  // between two updates: the seed is up to π/4 behind
+    FixAt(context_.get(), te - h);
+    const VectorXd q_minus = Out(*context_, "q_d"), qd_minus = Out(*context_, "qdot_d");
+    FixAt(context_.get(), te + h);
+    const VectorXd q_plus = Out(*context_, "q_d"), qd_plus = Out(*context_, "qdot_d");
+    FixAt(context_.get(), te);
+    const VectorXd q = Out(*context_, "q_d"), qd = Out(*context_, "qdot_d"), qdd = Out(*context_, "qddot_d");
+    worst_q = std::max(worst_q, (q - VectorXd(QStar(te))).cwiseAbs().maxCoeff());
+    const Eigen::Isometry3d pose = ToolPose(chain_, ws_, q);
+    const Eigen::Isometry3d desired = ToolPose(chain_, ws_, QStar(te));
+    worst_pose = std::max({worst_pose, (pose.translation() - desired.translation()).norm(),
+                           (pose.linear() - desired.linear()).cwiseAbs().maxCoeff()});
+    worst_qd = std::max(worst_qd, ((q_plus - q_minus) / (2 * h) - qd).cwiseAbs().maxCoeff());
+    worst_qdd = std::max(worst_qdd, ((qd_plus - qd_minus) / (2 * h) - qdd).cwiseAbs().maxCoeff());
+    worst_truth = std::max({worst_truth, (qd - VectorXd(QStar(te, 1))).cwiseAbs().maxCoeff(),
+                            (qdd - VectorXd(QStar(te, 2))).cwiseAbs().maxCoeff()});
+  }
+  EXPECT_GE(moves, 3) << "the unwrap reference, the solver's seed, moved";
+  EXPECT_LT(worst_q, 1e-10);
+  EXPECT_LT(worst_pose, 1e-10);
+  EXPECT_LT(worst_qd, 1e-6);
+  EXPECT_LT(worst_qdd, 1e-6);
+  EXPECT_LT(worst_truth, 1e-9);
+}
+
+// The outputs are a function of (t, inputs, reference): evaluated at t2 then t1, or t1
+// then t2, in another context, they are the same bits.
+TEST_F(NumericJointSpaceReferenceTest, OutputsDoNotDependOnEvaluationOrderOrContext) {
+  const double t1 = 0.4, t2 = 0.7;
+  FixAt(context_.get(), t2);
+  const VectorXd q2 = Out(*context_, "q_d"), qd2 = Out(*context_, "qdot_d"), qdd2 = Out(*context_, "qddot_d");
+  FixAt(context_.get(), t1);
+  const VectorXd q1 = Out(*context_, "q_d"), qd1 = Out(*context_, "qdot_d"), qdd1 = Out(*context_, "qddot_d");
+  auto other = block_.CreateDefaultContext();
+  FixAt(other.get(), t1);
+  EXPECT_EQ(Out(*other, "q_d"), q1);
+  EXPECT_EQ(Out(*other, "qdot_d"), qd1);
+  EXPECT_EQ(Out(*other, "qddot_d"), qdd1);
+  FixAt(other.get(), t2);
+  EXPECT_EQ(Out(*other, "q_d"), q2);
+  EXPECT_EQ(Out(*other, "qdot_d"), qd2);
+  EXPECT_EQ(Out(*other, "qddot_d"), qdd2);
+  EXPECT_GT((q1 - VectorXd(Options().initial_reference.value())).cwiseAbs().maxCoeff(), 0.2)
+      << "the seed is away from q_d";
+}
+
+// Two contexts evaluated at once in two threads (each its own scratch) give the bits of
+// one context evaluated alone: no scratch is shared between contexts.
+TEST_F(NumericJointSpaceReferenceTest, ContextsInTwoThreadsShareNoScratch) {
+  std::vector<double> times;
+  for (int k = 0; k < 300; ++k) times.push_back(0.002 * k);
+  std::vector<VectorXd> alone;
+  for (double t : times) {
+    FixAt(context_.get(), t);
+    alone.push_back(Out(*context_, "q_d"));
+  }
+  std::vector<std::unique_ptr<Context>> contexts;
+  std::vector<std::vector<VectorXd>> results(2);
+  for (int i = 0; i < 2; ++i) contexts.push_back(block_.CreateDefaultContext());
+  // Each thread its own workspace for the inputs (FixAt's is the fixture's).
+  auto run = [&](int i) {
+    Workspace<double> ws(chain_);
+    for (double t : times) {
+      const Vector6d q = QStar(t), qd = QStar(t, 1), qdd = QStar(t, 2);
+      const Jacobiand Jd = ComputeJacobianTimeDerivative(chain_, ws, q, qd);
+      const Jacobiand J = ws.jacobian;
+      const Eigen::Matrix3d R = ws.tool_frame.R;
+      Context* c = contexts[static_cast<size_t>(i)].get();
+      c->SetTime(t);
+      block_.GetInputPort("position").FixValue(c, VectorXd(ws.tool_frame.p));
+      block_.GetInputPort("rotation").FixValue(c, Eigen::Map<const VectorXd>(R.data(), 9));
+      block_.GetInputPort("twist").FixValue(c, VectorXd(J * qd));
+      block_.GetInputPort("acceleration").FixValue(c, VectorXd(J * qdd + Jd * qd));
+      VectorXd y(6);
+      block_.GetOutputPort("q_d").Calc(*c, y);
+      results[static_cast<size_t>(i)].push_back(y);
+    }
+  };
+  std::thread a(run, 0), b(run, 1);
+  a.join();
+  b.join();
+  for (size_t k = 0; k < times.size(); ++k) {
+    EXPECT_EQ(results[0][k], alone[k]) << "t = " << times[k];
+    EXPECT_EQ(results[1][k], alone[k]) << "t = " << times[k];
+  }
+}
+
+TEST_F(NumericJointSpaceReferenceTest, EvaluationsAllocateNothing) {
+  if (!rled::testing::CountsMalloc()) GTEST_SKIP() << rled::testing::kMallocCountUnavailable;
+  FixAt(context_.get(), 0.6);
+  Out(*context_, "q_d");
+  VectorXd y(6);
+  rled::testing::ScopedAllocationCount allocations;
+  for (int k = 0; k < 10; ++k) {
+    context_->SetTime(0.6 + 1e-4 * k);  // a new key: solves again
+    for (int port = 0; port < 4; ++port) block_.get_output_port(port).Calc(*context_, y);
+  }
+  EXPECT_EQ(allocations.count(), 0u);
+}
+
+// An unreachable pose: a SimulationError naming the block, the time and the LM status.
+TEST_F(NumericJointSpaceReferenceTest, AnUnreachablePoseNamesTheBlockTheTimeAndTheStatus) {
+  FixAt(context_.get(), 0.3);
+  block_.GetInputPort("position").FixValue(context_.get(), Eigen::Vector3d(2.5, 0.0, 0.4));
+  EXPECT_THAT([&] { Out(*context_, "q_d"); },
+              ::testing::ThrowsMessage<SimulationError>(MatchesRegex(
+                  "JointSpaceReference 'ik' at t = 0.3 s: the numeric IK \\(Levenberg–Marquardt from the seed\\)"
+                  " did not converge: (local minimum of the pose error|maximum iterations|held at a joint limit):"
+                  " position error [0-9.]+ m, .*")));
 }
 
 }  // namespace
