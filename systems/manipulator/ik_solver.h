@@ -143,10 +143,12 @@ class AnalyticIkSolver final : public IkSolver {
 /// allocates nothing unless it fails (LmIkResult::reason names the status and the joint
 /// at its limit).
 ///
-/// The seed is the IK block's unwrap reference, up to π/4 from the solution: the damped
-/// steps, no longer than options.max_step, stay in the basin of the solution nearest the
-/// seed, which for a non-redundant arm away from singularities is locally unique, so every
-/// seed within π/4 of it gives it (tests/systems/manipulator/ik_solver_test.cc).
+/// The seed is the IK block's unwrap reference, a q_d of the same path up to about π/4 per
+/// joint from the solution. A non-redundant arm's solution is locally unique away from
+/// its singular postures, and every seed within π/4 (2-norm) of it leads to it; so do
+/// those of the π/4 box per joint but for a few corners about as near another solution
+/// (docs/manipulator.md, "Inverse kinematics for the IK block";
+/// tests/systems/manipulator/ik_solver_test.cc).
 class LevenbergMarquardtIkSolver final : public IkSolver {
  public:
   /// The tolerances of the IK block: 1e-12 m and 1e-12 rad. The joint error of a converged

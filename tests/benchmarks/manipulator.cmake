@@ -64,3 +64,17 @@ rled_add_benchmark(numeric_ik_benchmark
 target_include_directories(numeric_ik_benchmark PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(numeric_ik_benchmark PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 set_tests_properties(numeric_ik_benchmark.smoke PROPERTIES ENVIRONMENT "RLED_IK_POSES=200")
+
+# One solve of the IK block's numeric solver on an arm of no closed form, seeded as the
+# block seeds it, against KDL's LMA on the same poses and seeds. The solutions are the
+# generating q to 1e-10 rad; a solve is faster than LMA's (a bound a 10x slowdown breaks).
+rled_add_benchmark(ik_block_benchmark
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/ik_block_benchmark.cc
+  LIBS rled::manipulator rled::parsers ${orocos_kdl_LIBRARIES}
+  EXPECT
+    "BM_IkBlockSolve:failure_rate==0"
+    "BM_IkBlockSolve:max_q_error_rad<1e-10"
+    "BM_IkBlockSolve:kdl_lma_over_rled>3")
+target_include_directories(ik_block_benchmark PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_compile_definitions(ik_block_benchmark PRIVATE RLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           EIGEN_MALLOC_ALREADY_ALIGNED=1)
