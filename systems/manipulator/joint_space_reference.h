@@ -73,7 +73,9 @@ struct JointSpaceReferenceOptions {
 /// the base axis), the wrist is singular, or J is too ill-conditioned (its condition number).
 ///
 /// The results for one (t, inputs, q_ref) are kept in a per-context record, so the four
-/// outputs cost one IK and one conversion; nothing is allocated per evaluation. With
+/// outputs cost one IK and one conversion; the record also holds the solver's scratch
+/// (IkSolver::MakeScratch, made with the context; a new context makes its own), so
+/// nothing is allocated per evaluation. With
 /// caching disabled (Context::DisableCaching) neither the record nor options().precomputed
 /// serves a value: every evaluation computes. Runs that
 /// track the same desired motion can share a JointSpaceReferenceTable of the evaluations
