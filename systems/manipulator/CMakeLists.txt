@@ -5,6 +5,7 @@ rled_add_library(manipulator
     denavit_hartenberg.cc
     ik_path_tracker.cc
     inverse_kinematics.cc
+    joint_lock.cc
     ipopt_solve_mutex.cc
     levenberg_marquardt_ik.cc
     link_inertia.cc

@@ -6,6 +6,7 @@ function(rled_add_manipulator_test name)
 endfunction()
 
 rled_add_manipulator_test(chain_test)
+rled_add_manipulator_test(joint_lock_test)
 rled_add_manipulator_test(sin_cos_test)
 rled_add_manipulator_test(paper_arm_test)
 rled_add_manipulator_test(forward_kinematics_test)
