@@ -38,6 +38,16 @@ std::shared_ptr<const IkSolver> TrackSolution(GeometricInverseKinematics ik, int
   return std::make_shared<AnalyticIkSolver<GeometricInverseKinematics>>(std::move(ik), number,
                                                                         "GeometricInverseKinematics");
 }
+
+std::optional<JointLock> MakeLock(const Chain& chain, const JointSpaceReferenceOptions& options,
+                                  const std::string& name) {
+  if (options.locked_joints.empty()) return std::nullopt;
+  try {
+    return JointLock(chain, options.locked_joints);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("JointSpaceReference '" + name + "': locked_joints: " + e.what());
+  }
+}
 }  // namespace
 
 JointSpaceReference::JointSpaceReference(std::string name, Chain chain, GeometricInverseKinematics ik,
@@ -47,22 +57,33 @@ JointSpaceReference::JointSpaceReference(std::string name, Chain chain, Geometri
 
 JointSpaceReference::JointSpaceReference(std::string name, Chain chain, std::shared_ptr<const IkSolver> ik,
                                          JointSpaceReferenceOptions options)
-    : LeafSystem(std::move(name)), chain_(std::move(chain)), ik_(std::move(ik)), options_(std::move(options)) {
+    : LeafSystem(std::move(name)),
+      chain_(std::move(chain)),
+      lock_(MakeLock(chain_, options, get_name())),
+      reduced_(lock_ ? lock_->reduced_chain() : chain_),
+      ik_(std::move(ik)),
+      options_(std::move(options)) {
   const std::string who = "JointSpaceReference '" + get_name() + "'";
-  if (chain_.num_joints() != 6) {
-    throw std::invalid_argument(who + ": the chain has " + std::to_string(chain_.num_joints()) +
-                                " joints; J⁻¹ of docs/model.md §1 needs 6 (a redundant arm's operational path"
-                                " is not supported yet; drive it in joint space)");
+  const int n = chain_.num_joints();
+  if (reduced_.num_joints() != 6) {
+    throw std::invalid_argument(who + ": chain '" + chain_.name() + "' has " + std::to_string(n) + " joints and " +
+                                std::to_string(options_.locked_joints.size()) +
+                                " locked; J⁻¹ of docs/model.md §1 needs 6 free joints" +
+                                (n > 6 ? ": lock " + std::to_string(n - 6) + " (options().locked_joints)" : ""));
   }
   if (!ik_) throw std::invalid_argument(who + ": the IK solver is null");
-  if (ik_->num_joints() != chain_.num_joints()) {
+  if (ik_->num_joints() != reduced_.num_joints()) {
     throw std::invalid_argument(who + ": the IK solver (" + ik_->Describe() + ") has " +
-                                std::to_string(ik_->num_joints()) + " joints, the chain " +
-                                std::to_string(chain_.num_joints()));
+                                std::to_string(ik_->num_joints()) + " joints, the " +
+                                (lock_ ? "reduced chain " : "chain ") + std::to_string(reduced_.num_joints()));
   }
   if (!(options_.unwrap_period > 0) || !std::isfinite(options_.unwrap_period)) {
     throw std::invalid_argument(who + ": unwrap_period must be positive and finite, got " +
                                 std::to_string(options_.unwrap_period));
+  }
+  if (options_.initial_reference && options_.initial_reference->size() != n) {
+    throw std::invalid_argument(who + ": initial_reference has " + std::to_string(options_.initial_reference->size()) +
+                                " entries, the chain " + std::to_string(n) + " joints");
   }
   if (options_.initial_reference && !options_.initial_reference->allFinite()) {
     throw std::invalid_argument(who + ": initial_reference is not finite");
@@ -72,18 +93,18 @@ JointSpaceReference::JointSpaceReference(std::string name, Chain chain, std::sha
   DeclareInputPort("twist", 6);
   DeclareInputPort("acceleration", 6);
   if (options_.with_jerk) DeclareInputPort("jerk", 6);
-  DeclareOutputPort("q_d", 6, &JointSpaceReference::CalcQ);
-  DeclareOutputPort("qdot_d", 6, &JointSpaceReference::CalcQdot);
-  DeclareOutputPort("qddot_d", 6, &JointSpaceReference::CalcQddot);
-  DeclareOutputPort("qdddot_d", 6, &JointSpaceReference::CalcQdddot);
+  DeclareOutputPort("q_d", n, &JointSpaceReference::CalcQ);
+  DeclareOutputPort("qdot_d", n, &JointSpaceReference::CalcQdot);
+  DeclareOutputPort("qddot_d", n, &JointSpaceReference::CalcQddot);
+  DeclareOutputPort("qdddot_d", n, &JointSpaceReference::CalcQdddot);
   Eigen::VectorXd reference = Eigen::VectorXd::Zero(7);
   if (options_.initial_reference) {
     reference[0] = 1.0;
-    reference.tail(6) = *options_.initial_reference;
+    reference.tail(6) = lock_ ? lock_->Reduce(*options_.initial_reference) : *options_.initial_reference;
   }
   DeclareDiscreteState(reference);
   DeclarePeriodicDiscreteUpdate(options_.unwrap_period, 0.0, &JointSpaceReference::UpdateReference);
-  cache_record_ = DeclareRecord(Cache(chain_));
+  cache_record_ = DeclareRecord(Cache(reduced_));
 }
 
 void JointSpaceReference::Fail(const Context& context, const std::string& cause) const {
@@ -161,10 +182,10 @@ const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& c
     const Vector6d acceleration6 = acceleration;
     if (options_.with_jerk) {
       const Vector6d jerk6 = key.segment<6>(K::kJerk);
-      cache.motion = OperationalToJointSpace(chain_, cache.ws, cache.q, twist6, acceleration6, jerk6,
+      cache.motion = OperationalToJointSpace(reduced_, cache.ws, cache.q, twist6, acceleration6, jerk6,
                                              options_.conversion);
     } else {
-      cache.motion = OperationalToJointSpace(chain_, cache.ws, cache.q, twist6, acceleration6, std::nullopt,
+      cache.motion = OperationalToJointSpace(reduced_, cache.ws, cache.q, twist6, acceleration6, std::nullopt,
                                              options_.conversion);
     }
   } catch (const IllConditionedJacobianError& e) {
@@ -203,20 +224,33 @@ long JointSpaceReference::num_precomputed_hits(const Context& context) const {
 }
 
 void JointSpaceReference::CalcQ(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
-  y = Evaluate(context).q;
+  const Cache& cache = Evaluate(context);
+  if (lock_) {
+    y = lock_->ExpandPosition(cache.q);
+  } else {
+    y = cache.q;
+  }
+}
+
+void JointSpaceReference::ExpandRate(const Vector6d& rate, Eigen::Ref<Eigen::VectorXd> y) const {
+  if (lock_) {
+    y = lock_->ExpandRate(rate);
+  } else {
+    y = rate;
+  }
 }
 
 void JointSpaceReference::CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
-  y = Evaluate(context).motion.velocity;
+  ExpandRate(Evaluate(context).motion.velocity, y);
 }
 
 void JointSpaceReference::CalcQddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
-  y = Evaluate(context).motion.acceleration;
+  ExpandRate(Evaluate(context).motion.acceleration, y);
 }
 
 void JointSpaceReference::CalcQdddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const {
   if (options_.with_jerk) {
-    y = Evaluate(context).motion.jerk;
+    ExpandRate(Evaluate(context).motion.jerk, y);
   } else {
     y.setZero();
   }
@@ -235,7 +269,8 @@ void JointSpaceReference::UpdateReference(const Context& context, Eigen::Ref<Eig
       const double offset = std::abs(cache.q[j] - next[1 + j]);
       if (offset >= 3 * std::numbers::pi / 4) {
         std::ostringstream cause;
-        cause << "joint " << (j + 1) << " of q_d is " << offset << " rad from its unwrap reference after one unwrap"
+        const int joint = lock_ ? lock_->free_joints()[static_cast<size_t>(j)] : j;
+        cause << "joint " << (joint + 1) << " of q_d is " << offset << " rad from its unwrap reference after one unwrap"
               << " period of " << options_.unwrap_period << " s (it moved by π/2 or more; at most π/2 is safe):"
               << " shorten unwrap_period";
         Fail(context, cause.str());

@@ -3,6 +3,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -10,6 +12,7 @@
 #include "rled/systems/manipulator/chain.h"
 #include "rled/systems/manipulator/ik_solver.h"
 #include "rled/systems/manipulator/inverse_kinematics.h"
+#include "rled/systems/manipulator/joint_lock.h"
 #include "rled/systems/manipulator/operational_space.h"
 #include "rled/systems/manipulator/types.h"
 #include "rled/systems/manipulator/joint_space_reference_table.h"
@@ -29,9 +32,14 @@ struct JointSpaceReferenceOptions {
   /// every joint of q_d must move by less than π/2 (checked: an update that finds a
   /// joint 3π/4 or more from the reference throws).
   double unwrap_period = 1e-3;
-  /// The unwrapping reference at t = 0, e.g. the arm's q(0). Empty: the first solution
-  /// found is used wrapped to (−π, π].
-  std::optional<Vector6d> initial_reference;
+  /// The unwrapping reference at t = 0, e.g. the arm's q(0): n entries (the locked joints'
+  /// are not used). Empty: the first solution found is used wrapped to (−π, π].
+  std::optional<JointVectord> initial_reference;
+  /// The joints held fixed (0-based index, value in rad or m): n − 6 of a chain of n > 6
+  /// joints, none for a 6-joint chain. The IK and J⁻¹ work on the chain with these joints
+  /// rigid (JointLock), whose Jacobian is square; their q_d is the value and their q̇_d,
+  /// q̈_d, q⃛_d are zero (docs/manipulator.md, "Redundant arms").
+  std::vector<std::pair<int, double>> locked_joints;
   /// The condition number of J above which the conversion fails (docs/model.md §1 inverts J).
   OperationalToJointOptions conversion;
   /// Evaluations recorded by a block with the same chain, IK and options (RecordInto),
@@ -47,12 +55,15 @@ struct JointSpaceReferenceOptions {
 /// q_d, seeded with the unwrap reference, and the operational-to-joint
 /// relations for its derivatives,
 ///   q̇_d = J⁻¹ ẋ_d,   q̈_d = J⁻¹ (ẍ_d − J̇ q̇_d),   q⃛_d = J⁻¹ (x⃛_d − 2 J̇ q̈_d − J̈ q̇_d).
+/// For an arm of n > 6 joints, n − 6 are locked (options().locked_joints): IK and J are the
+/// reduced 6-joint chain's (reduced_chain()), and the outputs have n entries, the locked
+/// joints' at their values with zero rates.
 ///
 ///                    ┌─────────────────────────┐
-///   position     ──▶ │                         │ ──▶ q_d
-///   rotation     ──▶ │                         │ ──▶ qdot_d
-///   twist        ──▶ │   JointSpaceReference   │ ──▶ qddot_d
-///   acceleration ──▶ │ discrete state: q_ref   │ ──▶ qdddot_d   (zero without jerk)
+///   position     ──▶ │                         │ ──▶ q_d        (n)
+///   rotation     ──▶ │                         │ ──▶ qdot_d     (n)
+///   twist        ──▶ │   JointSpaceReference   │ ──▶ qddot_d    (n)
+///   acceleration ──▶ │ discrete state: q_ref   │ ──▶ qdddot_d   (n; zero without jerk)
 ///   jerk         ──▶ │  (with_jerk only)       │
 ///                    └─────────────────────────┘
 ///          (every output depends directly on the inputs)
@@ -66,7 +77,7 @@ struct JointSpaceReferenceOptions {
 /// from it (an update that moves nothing leaves the integrator's history intact, and
 /// moving it leaves q_d unchanged). The outputs are thus a
 /// function of (t, inputs, discrete state) only, not of the order in which an integrator
-/// evaluates trial times. Discrete state: [has_reference (0/1), q_ref (6)].
+/// evaluates trial times. Discrete state: [has_reference (0/1), q_ref (6, the free joints)].
 ///
 /// Failures are rled::SimulationError with the time, the cause and the block path: the
 /// tracked solution does not exist (IkResult::reason(): unreachable, or the wrist centre on
@@ -82,18 +93,22 @@ class JointSpaceReference final : public LeafSystem {
  public:
   /// `chain` (6 joints) and `ik` describe the same arm (e.g. paper_arm::MakeChain() and
   /// paper_arm::MakeInverseKinematics()), tracking options.solution_number. Throws
-  /// std::invalid_argument naming the block.
+  /// std::invalid_argument naming the block (and the joint, for a bad lock).
   JointSpaceReference(std::string name, Chain chain, GeometricInverseKinematics ik,
                       JointSpaceReferenceOptions options = {});
-  /// The same with any solver for `chain` (its num_joints() must be the chain's; the
-  /// options' solution_number is the solver's business then, and is not used).
+  /// The same with any solver for the reduced chain (`chain` with options.locked_joints
+  /// rigid, LockJoints; `chain` itself when none is locked): its num_joints() must be 6.
+  /// The options' solution_number is the solver's business then, and is not used.
   JointSpaceReference(std::string name, Chain chain, std::shared_ptr<const IkSolver> ik,
                       JointSpaceReferenceOptions options = {});
 
   const IkSolver& ik_solver() const { return *ik_; }
 
   const JointSpaceReferenceOptions& options() const { return options_; }
+  /// The arm's chain (n joints) and the chain IK and J⁻¹ work on (6 joints: `chain` with
+  /// the locked joints rigid, or `chain` itself).
   const Chain& chain() const { return chain_; }
+  const Chain& reduced_chain() const { return reduced_; }
 
   /// From now on, every evaluation this block computes in `context` (its own context) at
   /// a time on `table`'s grid is also stored in `table`, which must outlive the context's
@@ -112,6 +127,8 @@ class JointSpaceReference final : public LeafSystem {
   void CalcQdot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
   void CalcQddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
   void CalcQdddot(const Context& context, Eigen::Ref<Eigen::VectorXd> y) const;
+  // A rate of the reduced chain as the n-entry output (the locked joints' zero).
+  void ExpandRate(const Vector6d& rate, Eigen::Ref<Eigen::VectorXd> y) const;
   void UpdateReference(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const;
   const Cache& Evaluate(const Context& context) const;
   // Whether a kept evaluation (the record, options().precomputed) may be served: the
@@ -120,6 +137,8 @@ class JointSpaceReference final : public LeafSystem {
   [[noreturn]] void Fail(const Context& context, const std::string& cause) const;
 
   Chain chain_;
+  std::optional<JointLock> lock_;  ///< set when joints are locked
+  Chain reduced_;
   std::shared_ptr<const IkSolver> ik_;
   JointSpaceReferenceOptions options_;
   int cache_record_ = -1;

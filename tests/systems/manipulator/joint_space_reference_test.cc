@@ -11,7 +11,9 @@
 
 #include "rled/framework/error.h"
 #include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/jacobian.h"
 #include "rled/systems/manipulator/jacobian_derivatives.h"
+#include "rled/systems/manipulator/joint_lock.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/workspace.h"
 #include "rled/systems/trajectories/operational_trajectory.h"
@@ -308,6 +310,126 @@ TEST(JointSpaceReferenceSolverTest, TheSolverIsSeededWithTheUnwrapReferenceAndIt
   EXPECT_THAT([] { JointSpaceReference("r", paper_arm::MakeChain(), std::make_shared<FakeSolver>(7)); },
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
                   "JointSpaceReference 'r': the IK solver (fake) has 7 joints, the chain 6")));
+}
+
+// The paper's arm with a joint inserted after joint `after` (0-based): identity placement
+// and link frame, massless, about x. Locked at 0 it is the paper's arm, whose analytic IK
+// then serves the reduced chain.
+Chain PaperArmWithExtraJoint(int after) {
+  const Chain paper = paper_arm::MakeChain();
+  std::vector<Segment> segments = paper.segments();
+  Segment extra;
+  extra.joint.name = "extra";
+  extra.joint.axis = Eigen::Vector3d::UnitX();
+  extra.joint.lower_limit = -1.0;
+  extra.joint.upper_limit = 1.0;
+  segments.insert(segments.begin() + after + 1, extra);
+  return Chain("paper arm + 1", std::move(segments), paper.tool_in_last_link(), paper.gravity());
+}
+
+void FixPaperPathAt(const JointSpaceReference& block, Context* context, double t) {
+  const trajectories::TrajectorySample x = trajectories::PaperTrajectory().Evaluate(t);
+  context->SetTime(t);
+  block.GetInputPort("position").FixValue(context, x.position);
+  block.GetInputPort("rotation").FixValue(context, Eigen::Map<const VectorXd>(x.rotation.data(), 9));
+  block.GetInputPort("twist").FixValue(context, x.twist);
+  block.GetInputPort("acceleration").FixValue(context, x.acceleration);
+  if (block.HasInputPort("jerk")) block.GetInputPort("jerk").FixValue(context, x.jerk);
+}
+
+TEST(JointSpaceReferenceLockedTest, ALockedJointAtZeroOfAnInsertedJointGivesThePaperBlocksOutputsWithItInserted) {
+  JointSpaceReferenceOptions options;
+  options.with_jerk = true;
+  const JointSpaceReference paper("paper", paper_arm::MakeChain(), paper_arm::MakeInverseKinematics(), options);
+  for (const int after : {0, 2, 5}) {
+    SCOPED_TRACE("extra joint after joint " + std::to_string(after + 1));
+    JointSpaceReferenceOptions locked_options = options;
+    locked_options.locked_joints = {{after + 1, 0.0}};
+    const JointSpaceReference locked("locked", PaperArmWithExtraJoint(after), paper_arm::MakeInverseKinematics(),
+                                     locked_options);
+    ASSERT_EQ(locked.reduced_chain().num_joints(), 6);
+    ASSERT_EQ(locked.GetOutputPort("q_d").size(), 7);
+    auto paper_context = paper.CreateDefaultContext();
+    auto locked_context = locked.CreateDefaultContext();
+    for (const double t : {0.0, 1.3, 4.1}) {
+      FixPaperPathAt(paper, paper_context.get(), t);
+      FixPaperPathAt(locked, locked_context.get(), t);
+      for (const char* port : {"q_d", "qdot_d", "qddot_d", "qdddot_d"}) {
+        VectorXd y6(6), y7(7);
+        paper.GetOutputPort(port).Calc(*paper_context, y6);
+        locked.GetOutputPort(port).Calc(*locked_context, y7);
+        VectorXd expected(7);
+        expected << y6.head(after + 1), 0.0, y6.tail(5 - after);
+        EXPECT_LT((y7 - expected).cwiseAbs().maxCoeff(), 1e-12) << port << " at t = " << t;
+      }
+    }
+  }
+}
+
+TEST(JointSpaceReferenceLockedTest, TheFullChainsKinematicsHoldAtTheOutputs) {
+  // The extra joint locked at 0.4: the reduced chain is no longer the paper's arm, so the
+  // numeric solver serves it; the truth is the full 7-joint chain's FK and J at q_d.
+  const Chain full = PaperArmWithExtraJoint(2);
+  JointSpaceReferenceOptions options;
+  options.with_jerk = true;
+  options.locked_joints = {{3, 0.4}};
+  const Chain reduced = LockJoints(full, options.locked_joints);
+  const trajectories::OperationalTrajectory path = trajectories::PaperTrajectory();
+  Workspace<double> ws(full);
+  // The reference: the solver's answer near the paper arm's q at the path's start.
+  const JointVectord q_start = paper_arm::MakeInverseKinematics().SolveOne(
+      [&] {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = path.Rotation(0.0);
+        pose.translation() = path.Position(0.0);
+        return pose;
+      }(), 2).solutions[1];
+  JointVectord reference(7);
+  reference << q_start.head(3), 0.0, q_start.tail(3);
+  options.initial_reference = reference;
+  const JointSpaceReference block("locked", full, std::make_shared<NumericIkSolver>(reduced), options);
+  auto context = block.CreateDefaultContext();
+  FixPaperPathAt(block, context.get(), 0.5);
+  VectorXd q(7), qdot(7), qddot(7);
+  block.GetOutputPort("q_d").Calc(*context, q);
+  block.GetOutputPort("qdot_d").Calc(*context, qdot);
+  block.GetOutputPort("qddot_d").Calc(*context, qddot);
+  EXPECT_EQ(q[3], 0.4);
+  EXPECT_EQ(qdot[3], 0.0);
+  EXPECT_EQ(qddot[3], 0.0);
+  const trajectories::TrajectorySample x = path.Evaluate(0.5);
+  const JointVectord q_full = q;
+  const Eigen::Isometry3d pose = ToolPose(full, ws, q_full);
+  EXPECT_LT((pose.translation() - x.position).norm(), 1e-8);
+  EXPECT_LT((pose.linear() - x.rotation).cwiseAbs().maxCoeff(), 1e-8);
+  // J q̇ = ẋ with the full chain's J (its locked column multiplies a zero rate).
+  const Jacobiand J = ComputeJacobian(full, ws, q_full);
+  EXPECT_LT((J * JointVectord(qdot) - x.twist).cwiseAbs().maxCoeff(), 1e-8 * std::max(1.0, x.twist.norm()));
+}
+
+TEST(JointSpaceReferenceLockedTest, TheLockMustLeaveSixFreeJointsAndErrorsNameTheJoint) {
+  const Chain seven = PaperArmWithExtraJoint(2);
+  EXPECT_THAT([&] { JointSpaceReference("r", seven, paper_arm::MakeInverseKinematics()); },
+              ::testing::ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "JointSpaceReference 'r': chain 'paper arm \\+ 1' has 7 joints and 0 locked; J⁻¹ of docs/model.md "
+                  "§1 needs 6 free joints: lock 1 \\(options\\(\\).locked_joints\\)")));
+  JointSpaceReferenceOptions two;
+  two.locked_joints = {{3, 0.0}, {0, 0.0}};
+  EXPECT_THAT([&] { JointSpaceReference("r", seven, std::make_shared<FakeSolver>(5), two); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("has 7 joints and 2 locked; J⁻¹ of docs/model.md §1 needs 6 free joints")));
+  JointSpaceReferenceOptions outside;
+  outside.locked_joints = {{3, 2.0}};
+  EXPECT_THAT([&] { JointSpaceReference("r", seven, std::make_shared<FakeSolver>(6), outside); },
+              ::testing::ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "JointSpaceReference 'r': locked_joints: JointLock: joint 4 'extra' of chain 'paper arm \\+ 1': "
+                  "the locked value 2 is outside the joint's limits \\[-1, 1\\]")));
+  JointSpaceReferenceOptions one;
+  one.locked_joints = {{3, 0.0}};
+  one.initial_reference = Vector6d::Zero();
+  EXPECT_THAT([&] { JointSpaceReference("r", seven, std::make_shared<FakeSolver>(6), one); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("JointSpaceReference 'r': initial_reference has 6 entries, the chain 7 joints")));
 }
 
 }  // namespace
