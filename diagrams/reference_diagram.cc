@@ -20,6 +20,7 @@
 #include "rled/diagrams/ik_factory.h"
 #include "rled/diagrams/robot.h"
 #include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/joint_lock.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/workspace.h"
 
@@ -192,12 +193,17 @@ Eigen::VectorXd InitialJointAngles(const Scenario& scenario) {
   }
   const manipulator::Chain chain = MakeRobot(scenario);
   const std::shared_ptr<const manipulator::IkSolver> solver = MakeIkSolver(scenario, chain);
-  manipulator::JointVectord q = manipulator::JointVectord::Zero(chain.num_joints());
+  // The solver's joints are the free ones of a redundant arm (ik.lock); the locked ones
+  // are at their values.
+  const int free = solver->num_joints();
+  manipulator::JointVectord q = manipulator::JointVectord::Zero(free);
   std::string why;
-  if (!solver->Solve(pose, manipulator::JointVectord::Zero(chain.num_joints()), q, why)) {
+  if (!solver->Solve(pose, manipulator::JointVectord::Zero(free), q, why)) {
     throw std::invalid_argument("scenario: the initial pose has no IK solution for q(0) (" + solver->Describe() +
                                 "): " + why + "; give initial.q");
   }
+  const std::vector<std::pair<int, double>> locked = LockedJoints(scenario, chain);
+  if (!locked.empty()) return manipulator::JointLock(chain, locked).ExpandPosition(q);
   return q;
 }
 
@@ -231,7 +237,8 @@ DesiredMotionBlocks AddDesiredMotion(DiagramBuilder& builder, const Scenario& sc
   ik_options.solution_number = scenario.ik_solution;
   ik_options.with_jerk = with_jerk;
   ik_options.unwrap_period = scenario.ik_unwrap_period_s;
-  ik_options.initial_reference = manipulator::Vector6d(initial_q);
+  ik_options.initial_reference = manipulator::JointVectord(initial_q);
+  ik_options.locked_joints = LockedJoints(scenario, chain);
   ik_options.precomputed = std::move(precomputed);
   auto* ik = builder.AddSystem<manipulator::JointSpaceReference>("inverse_kinematics", chain,
                                                                  MakeIkSolver(scenario, chain), ik_options);

@@ -103,6 +103,13 @@ struct OutputSpec {
   bool figures = true;
 };
 
+/// A joint held fixed by the IK block: its name in the robot, and its value (rad, or m if
+/// prismatic); no value: the joint's entry of initial.q.
+struct LockedJointSpec {
+  std::string joint;
+  std::optional<double> value;
+};
+
 struct Scenario {
   std::string name = "paper";
   RobotSpec robot;
@@ -117,6 +124,9 @@ struct Scenario {
   TrajectorySpec trajectory;
   int ik_solution = 2;              ///< docs/model.md §1: the paper tracks solution 2
   double ik_unwrap_period_s = 0.1;  ///< the IK block's branch reference update (JointSpaceReferenceOptions)
+  /// `ik.lock`: the joints an arm of n > 6 joints holds fixed on an operational path, n − 6
+  /// of them (JointSpaceReferenceOptions::locked_joints; docs/manipulator.md, "Redundant arms").
+  std::vector<LockedJointSpec> ik_lock;
   /// The controller: `controller_type` picks the block. The sliding-mode options also give
   /// λ and Φ of the reported s = ë + 2λė + λ²e for every type; for the baselines,
   /// `controller.clip_voltage` clips their v at ±V_max and `controller.sample_period`

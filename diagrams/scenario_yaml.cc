@@ -150,6 +150,7 @@ void VisitScenario(V& v, Scenario& s) {
   v.Group("ik", [&] {
     v.Value("solution", s.ik_solution, Between(1, 8, "must be in 1..8"));
     v.Value("unwrap_period_s", s.ik_unwrap_period_s, Positive());
+    v.Lock("lock", s.ik_lock, s.robot);
   });
   v.Group("controller", [&] {
     controllers::SlidingModeControllerOptions& c = s.controller;
@@ -407,6 +408,74 @@ class Loader {
     } else if (strict_) {
       Throw(node, Path("K_v"), "missing (give K_v in V s/rad or K_v_per_rpm)");
     }
+  }
+
+  // ik.lock: a list of joint names (each held at its initial.q entry) or a mapping from
+  // joint name to value (a number, or `initial`); n − 6 joints of the robot's n.
+  void Lock(const char* key, std::vector<LockedJointSpec>& lock, const RobotSpec& robot) {
+    YAML::Node child = Child(key);
+    if (!child) return;
+    const std::string path = Path(key);
+    std::vector<std::pair<YAML::Node, LockedJointSpec>> read;  // the name's node, for its line
+    if (child.IsSequence()) {
+      for (std::size_t i = 0; i < child.size(); ++i) {
+        LockedJointSpec spec;
+        Read(child[i], path + "[" + std::to_string(i) + "]", spec.joint, {});
+        read.emplace_back(child[i], spec);
+      }
+    } else if (child.IsMap()) {
+      for (auto it = child.begin(); it != child.end(); ++it) {
+        LockedJointSpec spec;
+        spec.joint = it->first.Scalar();
+        const std::string value_path = path + "." + spec.joint;
+        if (it->second.IsScalar() && it->second.Scalar() == "initial") {
+          spec.value.reset();
+        } else {
+          spec.value = ReadNumber(it->second, value_path, Finite());
+        }
+        read.emplace_back(it->first, spec);
+      }
+    } else {
+      Throw(child, path,
+            "must be a list of joint names or a mapping from joint name to value (rad; initial: its initial.q), got " +
+                Describe(child));
+    }
+    manipulator::Chain chain = [&] {
+      try {
+        return MakeRobot(robot);
+      } catch (const std::invalid_argument& e) {
+        Throw(child, path, e.what());
+      }
+    }();
+    const int n = chain.num_joints();
+    std::set<std::string> seen_names;
+    for (const auto& [node, spec] : read) {
+      int index = -1;
+      std::vector<std::string> names;
+      for (int i = 0; i < n; ++i) {
+        names.push_back(chain.joint(i).name);
+        if (chain.joint(i).name == spec.joint) index = i;
+      }
+      if (index < 0) {
+        Throw(node, path, "unknown joint '" + spec.joint + "' (robot '" + chain.name() + "' has " + JoinNames(names) + ")");
+      }
+      if (!seen_names.insert(spec.joint).second) Throw(node, path, "joint '" + spec.joint + "' is given twice");
+      const manipulator::Joint& joint = chain.joint(index);
+      if (spec.value && (*spec.value < joint.lower_limit || *spec.value > joint.upper_limit)) {
+        Throw(node, path + "." + spec.joint,
+              "the value " + YamlNumber(*spec.value) + " is outside the joint's limits [" + YamlNumber(joint.lower_limit) +
+                  ", " + YamlNumber(joint.upper_limit) + "]");
+      }
+    }
+    if (!read.empty() && static_cast<int>(read.size()) != n - 6) {
+      Throw(child, path,
+            n <= 6 ? "robot '" + chain.name() + "' has " + std::to_string(n) +
+                         " joints: only an arm of more than 6 locks joints"
+                   : "robot '" + chain.name() + "' has " + std::to_string(n) + " joints: lock n - 6 = " +
+                         std::to_string(n - 6) + " of them, got " + std::to_string(read.size()));
+    }
+    lock.clear();
+    for (const auto& entry : read) lock.push_back(entry.second);
   }
 
   void Segments(const char* key, std::vector<trajectories::Segment>& segments) {
@@ -739,6 +808,13 @@ class YamlWriter {
     for (double d : trajectory.durations) out_ << YamlNumber(d);
     out_ << YAML::EndSeq;
   }
+  void Lock(const char* key, const std::vector<LockedJointSpec>& lock, const RobotSpec&) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const LockedJointSpec& spec : lock) {
+      out_ << YAML::Key << spec.joint << YAML::Value << (spec.value ? YamlNumber(*spec.value) : std::string("initial"));
+    }
+    out_ << YAML::EndMap;
+  }
   void Segments(const char* key, std::vector<trajectories::Segment>& segments) {
     out_ << YAML::Key << key << YAML::Value;
     if (segments.empty()) out_ << YAML::Flow;
@@ -834,6 +910,12 @@ class Flattener {
     }
     Add("durations", text + "]");
   }
+  void Lock(const char* key, const std::vector<LockedJointSpec>& lock, const RobotSpec&) {
+    if (lock.empty()) Add(key, "{}");
+    for (const LockedJointSpec& spec : lock) {
+      Add(std::string(key) + "." + spec.joint, spec.value ? YamlNumber(*spec.value) : std::string("initial"));
+    }
+  }
   void Segments(const char* key, std::vector<trajectories::Segment>& segments) {
     if (segments.empty()) Add(key, "[]");
     for (std::size_t i = 0; i < segments.size(); ++i) {
@@ -922,6 +1004,12 @@ class Validator {
     }
   }
   int joints() const { return joints_; }
+  // The names and the count against the chain: LockedJoints (ik_factory.h) when the diagram is built.
+  void Lock(const char* key, const std::vector<LockedJointSpec>& lock, const RobotSpec&) {
+    for (const LockedJointSpec& spec : lock) {
+      if (spec.value) Report((std::string(key) + "." + spec.joint).c_str(), CheckNumber(*spec.value, Finite()));
+    }
+  }
   void Segments(const char*, std::vector<trajectories::Segment>&) {}  // OperationalTrajectory checks them
 
  private:
@@ -974,6 +1062,7 @@ class Fitter {
     }
   }
   void JointPath(TrajectorySpec&) {}
+  void Lock(const char*, const std::vector<LockedJointSpec>&, const RobotSpec&) {}
   void Segments(const char*, std::vector<trajectories::Segment>&) {}
 
  private:
@@ -1037,6 +1126,7 @@ class ScalarWalker {
       f_(Path("durations[" + std::to_string(i) + "]"), ScalarField{&trajectory.durations[i], Positive()});
     }
   }
+  void Lock(const char*, const std::vector<LockedJointSpec>&, const RobotSpec&) {}
   void Segments(const char* key, std::vector<trajectories::Segment>& segments) {
     for (std::size_t i = 0; i < segments.size(); ++i) {
       path_.push_back(std::string(key) + "[" + std::to_string(i) + "]");
