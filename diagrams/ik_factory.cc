@@ -95,7 +95,7 @@ std::shared_ptr<const manipulator::IkSolver> MakeIkSolver(const Scenario& scenar
                                 " joints: an operational path needs 6 (or more, n - 6 of them locked by ik.lock);"
                                 " give a joint-space path (trajectory.kind: joint)");
   }
-  return std::make_shared<manipulator::NumericIkSolver>(chain);
+  return std::make_shared<manipulator::LevenbergMarquardtIkSolver>(chain);
 }
 
 }  // namespace rled::diagrams

@@ -30,9 +30,10 @@ manipulator::Chain IkChain(const Scenario& scenario, const manipulator::Chain& c
 /// paper_arm::MakeInverseKinematics(); any other arm's IK chain (IkChain: 6 joints, those
 /// of `ik.lock` rigid for an arm of n > 6) OpwInverseKinematics when it has an
 /// ortho-parallel base and a spherical wrist, else UrInverseKinematics when it is of the UR
-/// class, else the numeric solver (manipulator::NumericIkSolver). The solver's joints are
-/// the IK chain's. An arm of fewer than 6 joints, or more without `ik.lock`, has no IK for
-/// an operational path: std::invalid_argument naming the robot and its joints.
+/// class, else the numeric solver (manipulator::LevenbergMarquardtIkSolver, seeded by the IK
+/// block with its unwrap reference). The solver's joints are the IK chain's. An arm of
+/// fewer than 6 joints, or more without `ik.lock`, has no IK for an operational path:
+/// std::invalid_argument naming the robot and its joints.
 std::shared_ptr<const manipulator::IkSolver> MakeIkSolver(const Scenario& scenario, const manipulator::Chain& chain);
 
 /// Whether the scenario's arm is the paper's built-in model, whose IK is the geometric method

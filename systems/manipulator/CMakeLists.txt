@@ -4,6 +4,7 @@ rled_add_library(manipulator
     chain.cc
     denavit_hartenberg.cc
     ik_path_tracker.cc
+    ik_solver.cc
     inverse_kinematics.cc
     joint_lock.cc
     ipopt_solve_mutex.cc
