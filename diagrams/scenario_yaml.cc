@@ -440,6 +440,10 @@ class Loader {
             "must be a list of joint names or a mapping from joint name to value (rad; initial: its initial.q), got " +
                 Describe(child));
     }
+    if (read.empty()) {
+      lock.clear();
+      return;
+    }
     manipulator::Chain chain = [&] {
       try {
         return MakeRobot(robot);
@@ -448,6 +452,13 @@ class Loader {
       }
     }();
     const int n = chain.num_joints();
+    if (static_cast<int>(read.size()) != n - 6) {
+      Throw(child, path,
+            n <= 6 ? "robot '" + chain.name() + "' has " + std::to_string(n) +
+                         " joints: only an arm of more than 6 locks joints"
+                   : "robot '" + chain.name() + "' has " + std::to_string(n) + " joints: lock n - 6 = " +
+                         std::to_string(n - 6) + " of them, got " + std::to_string(read.size()));
+    }
     std::set<std::string> seen_names;
     for (const auto& [node, spec] : read) {
       int index = -1;
@@ -466,13 +477,6 @@ class Loader {
               "the value " + YamlNumber(*spec.value) + " is outside the joint's limits [" + YamlNumber(joint.lower_limit) +
                   ", " + YamlNumber(joint.upper_limit) + "]");
       }
-    }
-    if (!read.empty() && static_cast<int>(read.size()) != n - 6) {
-      Throw(child, path,
-            n <= 6 ? "robot '" + chain.name() + "' has " + std::to_string(n) +
-                         " joints: only an arm of more than 6 locks joints"
-                   : "robot '" + chain.name() + "' has " + std::to_string(n) + " joints: lock n - 6 = " +
-                         std::to_string(n - 6) + " of them, got " + std::to_string(read.size()));
     }
     lock.clear();
     for (const auto& entry : read) lock.push_back(entry.second);

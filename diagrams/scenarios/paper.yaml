@@ -62,6 +62,7 @@ trajectory:
 ik:
   solution: 2             # docs/model.md §1 numbering; the paper tracks solution 2
   unwrap_period_s: 0.1    # how often the IK block moves its 2π-branch reference (s)
+  lock: []                # an arm of n > 6 joints: the n − 6 joints held fixed ([name, ...] or {name: rad})
 
 controller:               # (55) with update law (52) [paper]
   type: asmc                 # asmc | pid | computed_torque (the baselines, for comparison)

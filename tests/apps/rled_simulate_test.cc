@@ -167,5 +167,26 @@ TEST(RledSimulateTest, ShippedJointSpaceScenarioRunsWithoutIk) {
   EXPECT_THAT(dot, ::testing::Not(::testing::HasSubstr("inverse_kinematics")));
 }
 
+// The shipped redundant arm on an operational path (ik.lock): a run of the file writes the
+// seven figures and a summary of its 7 joints.
+TEST(RledSimulateTest, ShippedRedundantArmOperationalScenarioWritesFiguresAndSummary) {
+  const fs::path dir = TempDir("simulate_panda_operational");
+  std::string output;
+  const std::string scenario = std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios/panda_operational.yaml";
+  ASSERT_EQ(RunRled("simulate " + scenario + " --duration 1 --quiet --out " + dir.string(), &output), 0) << output;
+  std::ifstream json_file(dir / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  EXPECT_TRUE(summary["ok"].get<bool>());
+  EXPECT_EQ(summary["peak_voltage_V"].size(), 7u);
+  ASSERT_TRUE(summary["reaching_time_s"].is_number()) << summary.dump();
+  EXPECT_LT(summary["reaching_time_s"].get<double>(), 0.5);
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    for (const char* png : {"joint_errors.png", "position_error.png", "orientation_errors.png",
+                            "sliding_variables.png", "beta_hat.png", "voltages.png", "path_3d.png"}) {
+      EXPECT_TRUE(fs::exists(dir / png) && fs::file_size(dir / png) > 1000) << png;
+    }
+  }
+}
+
 }  // namespace
 

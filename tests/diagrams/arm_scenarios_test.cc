@@ -12,8 +12,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "rled/diagrams/reference_diagram.h"
 #include "rled/diagrams/scenario_run.h"
 #include "rled/diagrams/scenario_yaml.h"
+#include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/workspace.h"
 
 namespace rled::diagrams {
 namespace {
@@ -44,7 +47,7 @@ TEST_P(ArmScenarioTest, ReachesTheLayerStaysInItAndUnderVmax) {
 
 INSTANTIATE_TEST_SUITE_P(Arms, ArmScenarioTest,
                          ::testing::Values("paper_urdf", "puma560", "kr6r700", "ur5", "panda",
-                                           "tests/diagrams/data/myarm.yaml"),
+                                           "panda_operational", "tests/diagrams/data/myarm.yaml"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param.find('/') == std::string::npos ? info.param : std::string("myarm");
                          });
@@ -65,6 +68,29 @@ TEST(ArmScenarioTest, ThePaperArmFromFilesRunsAsTheBuiltInModel) {
   }
   EXPECT_LT(worst, 5e-6);
   EXPECT_GT(worst, 0.0) << "the two runs take different code paths (OPW against the geometric IK)";
+}
+
+// The redundant arm on an operational path (ik.lock: panda_joint3): the locked joint's q_d
+// is its value at every sample, and q_d is the path through the full 7-joint arm: its FK
+// (the URDF's chain, not the IK's reduced one) at q_d(t) is p_d(t) to the IK's tolerance.
+TEST(ArmScenarioTest, ThePandaOperationalPathHoldsJoint3AndQdIsThePathThroughTheFullArm) {
+  const Scenario scenario = Shipped("panda_operational");
+  const VectorLog log = RunScenario(scenario).timeseries;
+  const manipulator::Chain arm = MakeRobot(scenario);
+  ASSERT_EQ(arm.num_joints(), 7);
+  manipulator::Workspace<double> ws(arm);
+  const int q_d = log.ColumnIndex("q_d_1"), p_d = log.ColumnIndex("p_d_x");
+  ASSERT_GE(log.num_samples(), 8000);
+  double worst = 0.0, moved = 0.0;
+  for (int k = 0; k < log.num_samples(); ++k) {
+    const manipulator::JointVectord q = log.sample(k).segment<7>(q_d);
+    ASSERT_EQ(q[2], 0.0) << "sample " << k;
+    moved = std::max(moved, (q - log.sample(0).segment<7>(q_d)).cwiseAbs().maxCoeff());
+    const Eigen::Isometry3d pose = manipulator::ToolPose(arm, ws, q);
+    worst = std::max(worst, (pose.translation() - log.sample(k).segment<3>(p_d)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(moved, 0.1) << "the other joints follow the path";
 }
 
 }  // namespace

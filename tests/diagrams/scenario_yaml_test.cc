@@ -552,3 +552,57 @@ TEST(ScenarioYamlTest, PerJointListsHaveTheRobotsNumberOfJoints) {
 
 }  // namespace
 }  // namespace rled::diagrams
+
+namespace rled::diagrams {
+namespace {
+
+// ik.lock: a list of joint names (each at its initial.q value) or a mapping name → value.
+TEST(ScenarioYamlLockTest, ReadsBothFormsAndWritesThemBack) {
+  ScenarioYamlOptions beside;
+  beside.directory = std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios";
+  const std::string robot = "robot: {file: ../robots/panda.urdf, base: panda_link0, tip: panda_link8}\n"
+                            "motors: {file: ../robots/panda_motors.yaml}\n";
+  const Scenario listed = ParseScenarioYaml(robot + "ik:\n  lock: [panda_joint3]\n", "l.yaml", PaperScenario(), beside);
+  ASSERT_EQ(listed.ik_lock.size(), 1u);
+  EXPECT_EQ(listed.ik_lock[0].joint, "panda_joint3");
+  EXPECT_FALSE(listed.ik_lock[0].value.has_value());
+  const Scenario valued =
+      ParseScenarioYaml(robot + "ik:\n  lock: {panda_joint7: 0.5}\n", "v.yaml", PaperScenario(), beside);
+  ASSERT_EQ(valued.ik_lock.size(), 1u);
+  EXPECT_EQ(valued.ik_lock[0].joint, "panda_joint7");
+  EXPECT_EQ(valued.ik_lock[0].value, 0.5);
+  for (const Scenario& s : {listed, valued}) {
+    const Scenario back = ParseScenarioYaml(ScenarioToYaml(s), "saved.yaml", PaperScenario());
+    EXPECT_TRUE(back == s) << JoinLines(ScenarioDifferences(back, s)) << ScenarioToYaml(s);
+  }
+  EXPECT_FALSE(listed == valued);
+}
+
+TEST(ScenarioYamlLockTest, ErrorsNameTheFileLineKeyAndJoint) {
+  ScenarioYamlOptions beside;
+  beside.directory = std::string(RLED_SOURCE_DIR) + "/diagrams/scenarios";
+  const std::string robot = "robot: {file: ../robots/panda.urdf, base: panda_link0, tip: panda_link8}\n"
+                            "motors: {file: ../robots/panda_motors.yaml}\nik:\n";
+  auto parse = [&](const std::string& lock) { ParseScenarioYaml(robot + lock, "k.yaml", PaperScenario(), beside); };
+  EXPECT_THAT([&] { parse("  lock: [panda_joint9]\n"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "k.yaml:4: ik.lock: unknown joint 'panda_joint9' \\(robot '.*' has panda_joint1, .*, panda_joint7\\)")));
+  EXPECT_THAT([&] { parse("  lock:\n    - panda_joint3\n    - panda_joint5\n"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "k.yaml:5: ik.lock: robot '.*' has 7 joints: lock n - 6 = 1 of them, got 2")));
+  EXPECT_THAT([&] { parse("  lock: {panda_joint4: 0.0}\n"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "k.yaml:4: ik.lock.panda_joint4: the value 0 is outside the joint's limits \\[-3.0718, -0.0698\\]")));
+  EXPECT_THAT([&] { parse("  lock: {panda_joint2: wide}\n"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("k.yaml:4: ik.lock.panda_joint2: must be a number, got 'wide'")));
+  EXPECT_THAT([&] { parse("  lock: panda_joint2\n"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex("k.yaml:4: ik.lock: must be a list of joint names or a "
+                                                                "mapping from joint name to value.*")));
+  // A 6-joint arm has nothing to lock.
+  EXPECT_THAT([] { ParseScenarioYaml("ik:\n  lock: [joint1]\n", "six.yaml"); },
+              ThrowsMessage<std::invalid_argument>(MatchesRegex(
+                  "six.yaml:2: ik.lock: robot '.*' has 6 joints: only an arm of more than 6 locks joints")));
+}
+
+}  // namespace
+}  // namespace rled::diagrams
