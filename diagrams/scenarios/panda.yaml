@@ -2,9 +2,8 @@
 # ASMC (55) with update law (52), λ = 10, Φ = 0.01, γ = 1e4, the paper's disturbances
 # w_R = 1 sin 10t N·m and w_A = 1 sin 5t V) on a joint-space path: quintic segments from the
 # ready posture (Franka's q = (0, −π/4, 0, −3π/4, 0, π/2, π/4)) out to a reach and back,
-# then a hold, every via point inside the joint limits. A redundant arm has no closed-form
-# IK; an operational path for it needs redundancy resolution in the IK block, which is not
-# built (docs/manipulator.md). Arm and motors: diagrams/robots/panda.urdf and
+# then a hold, every via point inside the joint limits. The same arm on an operational path,
+# with joint 3 locked: panda_operational.yaml. Arm and motors: diagrams/robots/panda.urdf and
 # panda_motors.yaml (kinematics and inertias published, motors estimated).
 #   rled simulate diagrams/scenarios/panda.yaml
 name: panda

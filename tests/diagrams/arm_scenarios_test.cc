@@ -16,6 +16,10 @@
 #include "rled/diagrams/scenario_run.h"
 #include "rled/diagrams/scenario_yaml.h"
 #include "rled/systems/manipulator/forward_kinematics.h"
+#include "rled/systems/manipulator/ik_solver.h"
+#include "rled/systems/manipulator/jacobian.h"
+#include "rled/systems/manipulator/joint_lock.h"
+#include "rled/systems/manipulator/operational_space.h"
 #include "rled/systems/manipulator/workspace.h"
 
 namespace rled::diagrams {
@@ -91,6 +95,37 @@ TEST(ArmScenarioTest, ThePandaOperationalPathHoldsJoint3AndQdIsThePathThroughThe
   }
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(moved, 0.1) << "the other joints follow the path";
+}
+
+// Why panda_operational.yaml locks joint 3 (docs/robots.md, "Redundant arms"): along its path,
+// tracked by the IK block's solver from the ready posture, the reduced chain's J is better
+// conditioned with joint 3 locked (at 0) than with joint 7 (at π/4), both reaching every pose.
+TEST(ArmScenarioTest, PandaPathIsBetterConditionedWithJoint3Locked) {
+  const Scenario scenario = Shipped("panda_operational");
+  const manipulator::Chain arm = MakeRobot(scenario);
+  const trajectories::OperationalTrajectory path = MakeTrajectory(scenario);
+  const manipulator::JointVectord ready = *scenario.initial.q;
+  auto worst_condition = [&](int locked) {
+    const manipulator::JointLock lock(arm, {{locked, ready[locked]}});
+    const manipulator::LevenbergMarquardtIkSolver ik(lock.reduced_chain());
+    manipulator::Workspace<double> ws(lock.reduced_chain());
+    manipulator::JointVectord q = lock.Reduce(ready), next = q;
+    double worst = 0.0;
+    for (double t = path.start_time(); t <= path.end_time(); t += 0.01) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.linear() = path.Rotation(t);
+      pose.translation() = path.Position(t);
+      std::string why;
+      EXPECT_TRUE(ik.Solve(pose, q, next, why)) << "joint " << locked + 1 << " locked, t = " << t << ": " << why;
+      q = next;
+      const manipulator::Matrix6d J = manipulator::ComputeJacobian(lock.reduced_chain(), ws, q);
+      worst = std::max(worst, manipulator::JacobianConditionNumber(J));
+    }
+    return worst;
+  };
+  const double joint3 = worst_condition(2), joint7 = worst_condition(6);
+  EXPECT_LT(joint3, 10.0);
+  EXPECT_GT(joint7, 2.0 * joint3);
 }
 
 }  // namespace
