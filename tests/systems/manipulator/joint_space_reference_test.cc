@@ -373,7 +373,8 @@ TEST(JointSpaceReferenceLockedTest, ALockedJointAtZeroOfAnInsertedJointGivesTheP
 
 TEST(JointSpaceReferenceLockedTest, TheFullChainsKinematicsHoldAtTheOutputs) {
   // The extra joint locked at 0.4: the reduced chain is no longer the paper's arm, so the
-  // numeric solver serves it; the truth is the full 7-joint chain's FK and J at q_d.
+  // numeric solver (the IK block's LM) serves it; the truth is the full 7-joint chain's FK
+  // and J at q_d.
   const Chain full = PaperArmWithExtraJoint(2);
   JointSpaceReferenceOptions options;
   options.with_jerk = true;
@@ -392,7 +393,7 @@ TEST(JointSpaceReferenceLockedTest, TheFullChainsKinematicsHoldAtTheOutputs) {
   JointVectord reference(7);
   reference << q_start.head(3), 0.0, q_start.tail(3);
   options.initial_reference = reference;
-  const JointSpaceReference block("locked", full, std::make_shared<NumericIkSolver>(reduced), options);
+  const JointSpaceReference block("locked", full, std::make_shared<LevenbergMarquardtIkSolver>(reduced), options);
   auto context = block.CreateDefaultContext();
   FixPaperPathAt(block, context.get(), 0.5);
   VectorXd q(7), qdot(7), qddot(7);
@@ -403,6 +404,17 @@ TEST(JointSpaceReferenceLockedTest, TheFullChainsKinematicsHoldAtTheOutputs) {
   EXPECT_EQ(qdot[3], 0.0);
   EXPECT_EQ(qddot[3], 0.0);
   const trajectories::TrajectorySample x = path.Evaluate(0.5);
+  {
+    // With joints locked too, an evaluation at a new time allocates nothing.
+    VectorXd y(7);
+    rled::testing::ScopedAllocationCount allocations;
+    for (int k = 1; k <= 5; ++k) {
+      context->SetTime(0.5 + 1e-4 * k);
+      for (int port = 0; port < 4; ++port) block.get_output_port(port).Calc(*context, y);
+    }
+    EXPECT_EQ(allocations.count(), 0u);
+    context->SetTime(0.5);
+  }
   const JointVectord q_full = q;
   const Eigen::Isometry3d pose = ToolPose(full, ws, q_full);
   EXPECT_LT((pose.translation() - x.position).norm(), 1e-8);
