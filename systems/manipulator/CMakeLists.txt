@@ -6,6 +6,7 @@ rled_add_library(manipulator
     ik_path_tracker.cc
     ik_solver.cc
     inverse_kinematics.cc
+    joint_lock.cc
     ipopt_solve_mutex.cc
     levenberg_marquardt_ik.cc
     link_inertia.cc
