@@ -222,7 +222,8 @@ TEST_P(RledTuneArmTest, BeatsThePaperGainsWithinTheBoundsAndBestYamlReproducesTh
 INSTANTIATE_TEST_SUITE_P(Arms, RledTuneArmTest,
                          ::testing::Values("diagrams/scenarios/paper_urdf.yaml", "diagrams/scenarios/puma560.yaml",
                                            "diagrams/scenarios/kr6r700.yaml", "diagrams/scenarios/ur5.yaml",
-                                           "diagrams/scenarios/panda.yaml", "tests/diagrams/data/myarm.yaml"),
+                                           "diagrams/scenarios/panda.yaml", "diagrams/scenarios/panda_operational.yaml",
+                                           "tests/diagrams/data/myarm.yaml", "tests/diagrams/data/offset_wrist.yaml"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return fs::path(info.param).stem().string();
                          });
