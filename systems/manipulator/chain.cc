@@ -18,6 +18,9 @@ AxisKind KindOf(const Eigen::Vector3d& axis) {
   if (axis == Eigen::Vector3d::UnitX()) return AxisKind::kX;
   if (axis == Eigen::Vector3d::UnitY()) return AxisKind::kY;
   if (axis == Eigen::Vector3d::UnitZ()) return AxisKind::kZ;
+  if (axis == -Eigen::Vector3d::UnitX()) return AxisKind::kMinusX;
+  if (axis == -Eigen::Vector3d::UnitY()) return AxisKind::kMinusY;
+  if (axis == -Eigen::Vector3d::UnitZ()) return AxisKind::kMinusZ;
   return AxisKind::kGeneral;
 }
 

@@ -63,8 +63,10 @@ struct Segment {
   Link link;
 };
 
-/// How a joint axis is stored for the fast paths of the algorithms.
-enum class AxisKind { kX, kY, kZ, kGeneral };
+/// How a joint axis is stored for the fast paths of the algorithms: a coordinate axis, its
+/// opposite (Rot(−e, q) = Rot(e, −q), as the −z and −x axes of ROS-Industrial's URDFs), or
+/// general.
+enum class AxisKind { kX, kY, kZ, kMinusX, kMinusY, kMinusZ, kGeneral };
 
 /// A fixed rotation stored for fast products: the identity, a rotation about a
 /// coordinate axis (then only its cosine and sine are used: R · F mixes two columns, as

@@ -42,15 +42,7 @@ void ForwardKinematicsGeneral(Workspace<S>& ws, const std::array<S, kMaxJoints>&
       RightMultiplyByJointRotation(before_rotation.R, joint.axis_kind, joint.axis, cosines[k], sines[k], frame.R);
       frame.p = before_rotation.p;
       // The axis is invariant under its own rotation, so z_i = R_before · axis.
-      if (joint.axis_kind == AxisKind::kZ) {
-        ws.axis[k] = before_rotation.R.col(2);
-      } else if (joint.axis_kind == AxisKind::kX) {
-        ws.axis[k] = before_rotation.R.col(0);
-      } else if (joint.axis_kind == AxisKind::kY) {
-        ws.axis[k] = before_rotation.R.col(1);
-      } else {
-        ws.axis[k].noalias() = before_rotation.R * joint.axis;
-      }
+      ws.axis[k] = AxisIn(before_rotation.R, joint.axis_kind, joint.axis);
     }
     if (joint.link_is_identity) {
       ws.link_frames[k] = frame;
@@ -108,36 +100,26 @@ void ForwardKinematicsUnchecked(Workspace<S>& ws) {
 }
 
 /// The general path of ToolFrameUnchecked: the last joint frame into `joint_frame`
-/// (kMixed as for ForwardKinematicsGeneral).
+/// (kMixed as for ForwardKinematicsGeneral), one frame moved along the chain in place with
+/// ForwardKinematicsGeneral's arithmetic: the same tool frame, without storing the others.
 template <bool kMixed, class S>
 void ToolJointFrameGeneral(const Workspace<S>& ws, const std::array<S, kMaxJoints>& sines,
                            const std::array<S, kMaxJoints>& cosines, Placement<S>& joint_frame) {
-  const int n = ws.n;
-  Placement<S> link_frame, before_rotation;
-  for (int i = 0; i < n; ++i) {
+  joint_frame = ws.joint[0].placement;
+  for (int i = 0; i < ws.n; ++i) {
     const size_t k = static_cast<size_t>(i);
     const JointConstantsOf<S>& joint = ws.joint[k];
-    if (i == 0) {
-      before_rotation = joint.placement;
-    } else if (joint.placement_is_identity) {
-      before_rotation = link_frame;
-    } else {
-      ComposeFixed(link_frame, joint.placement_rotation, joint.placement.p, before_rotation);
+    if (i > 0) {
+      const JointConstantsOf<S>& previous = ws.joint[k - 1];
+      if (!previous.link_is_identity) {
+        ComposeFixedInPlace(joint_frame, previous.link_rotation, previous.link_in_joint.p);
+      }
+      if (!joint.placement_is_identity) ComposeFixedInPlace(joint_frame, joint.placement_rotation, joint.placement.p);
     }
     if (kMixed && joint.prismatic) {
-      joint_frame.R = before_rotation.R;
-      joint_frame.p = before_rotation.p + AxisIn(before_rotation.R, joint.axis_kind, joint.axis) * ws.q[i];
+      joint_frame.p += AxisIn(joint_frame.R, joint.axis_kind, joint.axis) * ws.q[i];
     } else {
-      RightMultiplyByJointRotation(before_rotation.R, joint.axis_kind, joint.axis, cosines[k], sines[k],
-                                   joint_frame.R);
-      joint_frame.p = before_rotation.p;
-    }
-    if (i + 1 < n) {
-      if (joint.link_is_identity) {
-        link_frame = joint_frame;
-      } else {
-        ComposeFixed(joint_frame, joint.link_rotation, joint.link_in_joint.p, link_frame);
-      }
+      RightMultiplyByJointRotationInPlace(joint_frame.R, joint.axis_kind, joint.axis, cosines[k], sines[k]);
     }
   }
 }
@@ -149,25 +131,26 @@ void ToolFrameUnchecked(Workspace<S>& ws) {
   std::array<S, kMaxJoints> sines, cosines;
   SinCosArray(ws.q.data(), n, sines.data(), cosines.data());
   Placement<S> joint_frame;  // joint frame i, rotated by q_i
-  if (ws.z_axis_form) {
-    // Per joint, with the previous link frame's columns x, y, z and origin p:
-    //   joint frame  x' = c x + s y,  u = c y − s x,  z unchanged       (Rz(q))
-    //   link frame   p += l_x x' + l_y u + l_z z,  y' = cα u + sα z,  z' = cα z − sα u  (Rx(α))
+  if (ws.z_axis_joint_form) {
+    // Per joint, with the previous joint frame's columns x, y, z and origin p (before its
+    // rotation), and (l, Rx(α)) = the next joint's from_previous_joint:
+    //   rotated frame  x' = c x + s y,  u = c y − s x,  z unchanged       (Rz(q))
+    //   next frame     p += l_x x' + l_y u + l_z z,  y' = cα u + sα z,  z' = cα z − sα u  (Rx(α))
     // which is the product T = Rz(q) Tz(d) Tx(a) Rx(α) of a DH row in closed form.
     const JointConstantsOf<S>& first = ws.joint[0];
     Vector3<S> x = first.placement.R.col(0), y = first.placement.R.col(1), z = first.placement.R.col(2);
     Vector3<S> p = first.placement.p;
     for (int i = 0; i + 1 < n; ++i) {
       const size_t k = static_cast<size_t>(i);
-      const JointConstantsOf<S>& joint = ws.joint[k];
+      const JointConstantsOf<S>& next = ws.joint[k + 1];
       const S& c = cosines[k];
       const S& s = sines[k];
       const Vector3<S> x1 = c * x + s * y;
       const Vector3<S> u = c * y - s * x;
-      const Vector3<S>& l = joint.link_in_joint.p;
+      const Vector3<S>& l = next.from_previous_joint.p;
       p += l.x() * x1 + l.y() * u + l.z() * z;
-      const S& ca = joint.link_rotation.cos;
-      const S& sa = joint.link_rotation.sin;
+      const S& ca = next.from_previous_rotation.cos;
+      const S& sa = next.from_previous_rotation.sin;
       y = ca * u + sa * z;
       z = ca * z - sa * u;
       x = x1;
@@ -213,7 +196,8 @@ void ForwardKinematics(const Chain& chain, Workspace<S>& ws, const Eigen::Matrix
 /// no other frame (ws.joint_frames, ws.link_frames and ws.axis are left as they were, so
 /// they no longer belong to ws.q): the call to
 /// use when only the tool pose is wanted, e.g. against KDL's ChainFkSolverPos::JntToCart.
-/// A chain of standard DH form (Workspace::z_axis_form) runs the closed-form DH product.
+/// A chain whose joint frames follow each other as in a DH table (Workspace::z_axis_joint_form:
+/// standard or modified DH, or a URDF written from either) runs the closed-form DH product.
 /// Same checks as ForwardKinematics.
 template <class S, class Derived>
 const Placement<S>& ToolFrame(const Chain& chain, Workspace<S>& ws, const Eigen::MatrixBase<Derived>& q) {

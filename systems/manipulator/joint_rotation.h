@@ -1,7 +1,7 @@
 #pragma once
-/// R · Rot(axis, q) for a joint rotation, with fast paths for the coordinate axes (the
-/// DH case is always z): a rotation about z only mixes R's first two columns. And 3 × 3
-/// products written out so that they inline (Crba, Aba).
+/// R · Rot(axis, q) for a joint rotation, with fast paths for the coordinate axes and their
+/// opposites (the DH case is always z): a rotation about z only mixes R's first two
+/// columns. And 3 × 3 products written out so that they inline (Crba, Aba).
 
 #include "rled/systems/manipulator/chain.h"
 #include "rled/systems/manipulator/types.h"
@@ -48,6 +48,15 @@ template <class S>
       out.col(1) = R.col(1);
       out.col(2) = s * R.col(0) + c * R.col(2);
       return;
+    case AxisKind::kMinusX:
+      RightMultiplyByJointRotation(R, AxisKind::kX, axis, c, -s, out);
+      return;
+    case AxisKind::kMinusY:
+      RightMultiplyByJointRotation(R, AxisKind::kY, axis, c, -s, out);
+      return;
+    case AxisKind::kMinusZ:
+      RightMultiplyByJointRotation(R, AxisKind::kZ, axis, c, -s, out);
+      return;
     case AxisKind::kGeneral: {
       // Rodrigues: Rot = c I + s [a]× + (1 − c) a aᵀ.
       Matrix3<S> rotation;
@@ -67,6 +76,48 @@ template <class S>
   }
 }
 
+/// R ← R · Rot(axis, q) in place: RightMultiplyByJointRotation's arithmetic without its
+/// output matrix (ToolFrame moves one frame along the chain).
+template <class S>
+[[gnu::always_inline]] inline void RightMultiplyByJointRotationInPlace(Matrix3<S>& R, AxisKind kind,
+                                                                       const Vector3<S>& axis, const S& c, const S& s) {
+  switch (kind) {
+    case AxisKind::kZ: {
+      const Vector3<S> x = R.col(0);
+      R.col(0) = c * x + s * R.col(1);
+      R.col(1) = c * R.col(1) - s * x;
+      return;
+    }
+    case AxisKind::kX: {
+      const Vector3<S> y = R.col(1);
+      R.col(1) = c * y + s * R.col(2);
+      R.col(2) = c * R.col(2) - s * y;
+      return;
+    }
+    case AxisKind::kY: {
+      const Vector3<S> x = R.col(0);
+      R.col(0) = c * x - s * R.col(2);
+      R.col(2) = s * x + c * R.col(2);
+      return;
+    }
+    case AxisKind::kMinusX:
+      RightMultiplyByJointRotationInPlace(R, AxisKind::kX, axis, c, -s);
+      return;
+    case AxisKind::kMinusY:
+      RightMultiplyByJointRotationInPlace(R, AxisKind::kY, axis, c, -s);
+      return;
+    case AxisKind::kMinusZ:
+      RightMultiplyByJointRotationInPlace(R, AxisKind::kZ, axis, c, -s);
+      return;
+    case AxisKind::kGeneral: {
+      Matrix3<S> out;
+      RightMultiplyByJointRotation(R, kind, axis, c, s, out);
+      R = out;
+      return;
+    }
+  }
+}
+
 /// R · axis for a unit axis of the given kind: a column of R for a coordinate axis.
 template <class S>
 [[gnu::always_inline]] inline Vector3<S> AxisIn(const Matrix3<S>& R, AxisKind kind, const Vector3<S>& axis) {
@@ -74,6 +125,9 @@ template <class S>
     case AxisKind::kZ: return R.col(2);
     case AxisKind::kX: return R.col(0);
     case AxisKind::kY: return R.col(1);
+    case AxisKind::kMinusX: return -R.col(0);
+    case AxisKind::kMinusY: return -R.col(1);
+    case AxisKind::kMinusZ: return -R.col(2);
     case AxisKind::kGeneral: break;
   }
   return Times(R, axis);
@@ -81,7 +135,7 @@ template <class S>
 
 /// out = R · F for a fixed rotation F (out must not alias R).
 template <class S>
-void RightMultiplyByFixedRotation(const Matrix3<S>& R, const FixedRotationOf<S>& F, Matrix3<S>& out) {
+[[gnu::always_inline]] inline void RightMultiplyByFixedRotation(const Matrix3<S>& R, const FixedRotationOf<S>& F, Matrix3<S>& out) {
   switch (F.kind) {
     case FixedRotationKind::kIdentity: out = R; return;
     case FixedRotationKind::kAboutX: RightMultiplyByJointRotation(R, AxisKind::kX, Vector3<S>(F.R.col(0)), F.cos, F.sin, out); return;
@@ -93,10 +147,32 @@ void RightMultiplyByFixedRotation(const Matrix3<S>& R, const FixedRotationOf<S>&
 
 /// out = parent ∘ (F, p): the placement of a frame fixed in `parent`'s frame.
 template <class S>
-void ComposeFixed(const Placement<S>& parent, const FixedRotationOf<S>& F, const Vector3<S>& p, Placement<S>& out) {
+[[gnu::always_inline]] inline void ComposeFixed(const Placement<S>& parent, const FixedRotationOf<S>& F, const Vector3<S>& p, Placement<S>& out) {
   RightMultiplyByFixedRotation(parent.R, F, out.R);
   out.p.noalias() = parent.R * p;
   out.p += parent.p;
+}
+
+/// frame ← frame ∘ (F, p) in place: ComposeFixed's arithmetic without its output placement.
+template <class S>
+[[gnu::always_inline]] inline void ComposeFixedInPlace(Placement<S>& frame, const FixedRotationOf<S>& F,
+                                                       const Vector3<S>& p) {
+  Vector3<S> moved;
+  moved.noalias() = frame.R * p;
+  frame.p += moved;
+  const Vector3<S> axis = F.R.col(0);  // read by the general case only
+  switch (F.kind) {
+    case FixedRotationKind::kIdentity: return;
+    case FixedRotationKind::kAboutX: RightMultiplyByJointRotationInPlace(frame.R, AxisKind::kX, axis, F.cos, F.sin); return;
+    case FixedRotationKind::kAboutY: RightMultiplyByJointRotationInPlace(frame.R, AxisKind::kY, axis, F.cos, F.sin); return;
+    case FixedRotationKind::kAboutZ: RightMultiplyByJointRotationInPlace(frame.R, AxisKind::kZ, axis, F.cos, F.sin); return;
+    case FixedRotationKind::kGeneral: {
+      Matrix3<S> out;
+      out.noalias() = frame.R * F.R;
+      frame.R = out;
+      return;
+    }
+  }
 }
 
 }  // namespace rled::manipulator::internal

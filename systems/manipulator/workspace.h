@@ -32,6 +32,7 @@ struct JointConstantsOf {
   bool link_is_identity = false;
   FixedRotationOf<S> link_rotation;
   Placement<S> from_previous_joint;
+  FixedRotationOf<S> from_previous_rotation;  ///< from_previous_joint.R, classified
   S mass = S(0);
   Vector3<S> com_in_joint = Vector3<S>::Zero();
   Matrix3<S> inertia_about_com_in_joint = Matrix3<S>::Zero();
@@ -73,6 +74,9 @@ struct Workspace {
                               j.placement.R};
       j.link_rotation = {c.link_rotation.kind, S(c.link_rotation.cos), S(c.link_rotation.sin), j.link_in_joint.R};
       j.from_previous_joint = c.from_previous_joint.cast<S>();
+      const FixedRotation from_previous = FixedRotation::Classify(c.from_previous_joint.R);
+      j.from_previous_rotation = {from_previous.kind, S(from_previous.cos), S(from_previous.sin),
+                                  j.from_previous_joint.R};
       j.mass = S(c.mass);
       j.com_in_joint = c.com_in_joint.cast<S>();
       j.inertia_about_com_in_joint = c.inertia_about_com_in_joint.cast<S>();
@@ -88,12 +92,15 @@ struct Workspace {
     tool_rotation = {tool_kind.kind, S(tool_kind.cos), S(tool_kind.sin), tool_in_last_joint.R};
     has_prismatic = chain_in.has_prismatic_joint();
     // The z-axis form (see z_axis_form): the first joint may have any placement.
-    z_axis_form = !has_prismatic;
+    z_axis_form = z_axis_joint_form = !has_prismatic;
     for (int i = 0; i < n; ++i) {
       const JointConstants& c = chain_in.constants(i);
       const bool link_ok = c.link_rotation.kind == FixedRotationKind::kIdentity ||
                            c.link_rotation.kind == FixedRotationKind::kAboutX;
       z_axis_form = z_axis_form && c.axis_kind == AxisKind::kZ && link_ok && (i == 0 || c.placement_is_identity);
+      const FixedRotationKind between = joint[static_cast<size_t>(i)].from_previous_rotation.kind;
+      z_axis_joint_form = z_axis_joint_form && c.axis_kind == AxisKind::kZ &&
+                          (i == 0 || between == FixedRotationKind::kIdentity || between == FixedRotationKind::kAboutX);
     }
     gravity = chain_in.gravity().cast<S>();
     q = v = a = tau = gravity_torques = joint_acceleration = JointVector<S>::Zero(n);
@@ -124,8 +131,16 @@ struct Workspace {
   /// Every joint turns about its frame's z, every link frame is the rotated joint frame
   /// turned about x (or not turned) and moved, and every joint but the first has the
   /// identity placement: the form of a standard DH chain, T(i−1, i) = Rz(q) · (p, Rx(α)).
-  /// ToolFrame then runs a closed-form product per joint. Revolute joints only.
+  /// ForwardKinematics then runs a closed-form product per joint. Revolute joints only.
   bool z_axis_form = false;
+  /// Every joint turns about its frame's z, and every joint frame but the first is the
+  /// previous (rotated) joint frame moved and turned about x (or not turned):
+  /// T(i−1, i) = Rz(q_{i−1}) · (p, Rx(α)) between joint frames, wherever the chain keeps
+  /// (p, Rx(α)): in the link (standard DH, z_axis_form), in the next joint's placement
+  /// (modified DH, or a URDF written from a DH table as diagrams/robots/), or split between
+  /// them. ToolFrame then runs the closed-form DH product on from_previous_joint. Revolute
+  /// joints only.
+  bool z_axis_joint_form = false;
   /// Chain::has_prismatic_joint(): each algorithm decides once per call between its
   /// all-revolute code and the code for both joint types (joint.prismatic per joint).
   bool has_prismatic = false;

@@ -2,6 +2,7 @@
 
 #include <numbers>
 #include <random>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -141,10 +142,13 @@ TEST(ToolFrameTest, EqualsTheToolFrameOfForwardKinematics) {
                                testing::RandomGeneralChain(rng, 7), ChainFromModifiedDh("craig", craig, tool),
                                ChainFromStandardDh("offsets", offsets, tool)};
   const bool expected_z_axis_form[] = {true, true, false, false, false};
+  // Craig's θ offsets turn the joint placements about x and z: not the z-axis joint form.
+  const bool expected_z_axis_joint_form[] = {true, true, false, false, false};
   for (size_t c = 0; c < chains.size(); ++c) {
     const Chain& chain = chains[c];
     Workspace<double> full(chain), tool_only(chain);
     EXPECT_EQ(tool_only.z_axis_form, expected_z_axis_form[c]) << chain.name();
+    EXPECT_EQ(tool_only.z_axis_joint_form, expected_z_axis_joint_form[c]) << chain.name();
     for (int trial = 0; trial < 50; ++trial) {
       const JointVectord q = testing::RandomJointVector(rng, chain.num_joints(), 3.5);
       ForwardKinematics(chain, full, q);
@@ -171,6 +175,8 @@ TEST(ForwardKinematicsPathsTest, DhClosedFormEqualsGeneralPath) {
   Workspace<double> ws_dh(dh), ws_urdf(urdf);
   ASSERT_TRUE(ws_dh.z_axis_form);
   ASSERT_FALSE(ws_urdf.z_axis_form);
+  ASSERT_TRUE(ws_urdf.z_axis_joint_form);  // ToolFrame's closed form, on the URDF form's constants
+  Workspace<double> tool_only(urdf);
   std::mt19937 rng(4);
   for (int trial = 0; trial < 100; ++trial) {
     const JointVectord q = testing::RandomJointVector(rng, 6, kPi);
@@ -183,47 +189,75 @@ TEST(ForwardKinematicsPathsTest, DhClosedFormEqualsGeneralPath) {
     }
     EXPECT_LT((ws_dh.tool_frame.R - ws_urdf.tool_frame.R).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_LT((ws_dh.tool_frame.p - ws_urdf.tool_frame.p).cwiseAbs().maxCoeff(), 1e-15);
+    const Placement<double>& T = ToolFrame(urdf, tool_only, q);
+    EXPECT_LT((T.R - ws_urdf.tool_frame.R).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((T.p - ws_urdf.tool_frame.p).cwiseAbs().maxCoeff(), 1e-15);
   }
 }
 
-// With prismatic joints, every frame is the product of the segments' transforms,
-// T(i−1, i)(q) = placement · Trans(axis q) (or Rot(axis, q)) · frame_in_joint, built here with
-// Eigen's Isometry3d, and ToolFrame gives ForwardKinematics' tool frame.
+// Every frame is the product of the segments' transforms, T(i−1, i)(q) = placement ·
+// Trans(axis q) (or Rot(axis, q)) · frame_in_joint, built here with Eigen's Isometry3d,
+// and ToolFrame gives ForwardKinematics' tool frame.
+void ExpectFramesAreTheProductOfTheSegmentTransforms(const Chain& chain, std::mt19937& rng) {
+  Workspace<double> ws(chain), tool_only(chain);
+  for (int trial = 0; trial < 50; ++trial) {
+    const JointVectord q = testing::RandomJointVector(rng, chain.num_joints(), 1.5);
+    ForwardKinematics(chain, ws, q);
+    Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < chain.num_joints(); ++i) {
+      const Joint& joint = chain.joint(i);
+      Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+      if (joint.type == JointType::kPrismatic) {
+        motion.translation() = joint.axis * q[i];
+      } else {
+        motion.linear() = Eigen::AngleAxisd(q[i], joint.axis).toRotationMatrix();
+      }
+      const Eigen::Isometry3d joint_frame = link * joint.placement * motion;
+      link = joint_frame * chain.link(i).frame_in_joint;
+      const auto k = static_cast<size_t>(i);
+      EXPECT_LT((ws.joint_frames[k].R - joint_frame.linear()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
+      EXPECT_LT((ws.joint_frames[k].p - joint_frame.translation()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
+      EXPECT_LT((ws.link_frames[k].p - link.translation()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
+      EXPECT_LT((ws.axis[k] - joint_frame.linear() * joint.axis).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
+    }
+    const Eigen::Isometry3d tool = link * chain.tool_in_last_link();
+    EXPECT_LT((ws.tool_frame.ToIsometry().matrix() - tool.matrix()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
+    const Placement<double>& T = ToolFrame(chain, tool_only, q);
+    EXPECT_LT((T.R - ws.tool_frame.R).cwiseAbs().maxCoeff(), 1e-15) << chain.name() << ", trial " << trial;
+    EXPECT_LT((T.p - ws.tool_frame.p).cwiseAbs().maxCoeff(), 1e-15) << chain.name() << ", trial " << trial;
+  }
+}
+
 TEST(PrismaticForwardKinematicsTest, FramesAreTheProductOfTheSegmentTransforms) {
   std::mt19937 rng(5);
   const std::vector<Chain> chains = {testing::ScaraChain(), testing::CartesianChain(),
                                      testing::RandomGeneralChain(rng, 7, /*with_prismatic=*/true)};
   for (const Chain& chain : chains) {
     ASSERT_TRUE(chain.has_prismatic_joint()) << chain.name();
-    Workspace<double> ws(chain), tool_only(chain);
-    EXPECT_FALSE(ws.z_axis_form) << chain.name();
-    for (int trial = 0; trial < 50; ++trial) {
-      const JointVectord q = testing::RandomJointVector(rng, chain.num_joints(), 1.5);
-      ForwardKinematics(chain, ws, q);
-      Eigen::Isometry3d link = Eigen::Isometry3d::Identity();
-      for (int i = 0; i < chain.num_joints(); ++i) {
-        const Joint& joint = chain.joint(i);
-        Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-        if (joint.type == JointType::kPrismatic) {
-          motion.translation() = joint.axis * q[i];
-        } else {
-          motion.linear() = Eigen::AngleAxisd(q[i], joint.axis).toRotationMatrix();
-        }
-        const Eigen::Isometry3d joint_frame = link * joint.placement * motion;
-        link = joint_frame * chain.link(i).frame_in_joint;
-        const auto k = static_cast<size_t>(i);
-        EXPECT_LT((ws.joint_frames[k].R - joint_frame.linear()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
-        EXPECT_LT((ws.joint_frames[k].p - joint_frame.translation()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
-        EXPECT_LT((ws.link_frames[k].p - link.translation()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
-        EXPECT_LT((ws.axis[k] - joint_frame.linear() * joint.axis).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
-      }
-      const Eigen::Isometry3d tool = link * chain.tool_in_last_link();
-      EXPECT_LT((ws.tool_frame.ToIsometry().matrix() - tool.matrix()).cwiseAbs().maxCoeff(), 1e-14) << chain.name();
-      const Placement<double>& T = ToolFrame(chain, tool_only, q);
-      EXPECT_LT((T.R - ws.tool_frame.R).cwiseAbs().maxCoeff(), 1e-15) << chain.name() << ", trial " << trial;
-      EXPECT_LT((T.p - ws.tool_frame.p).cwiseAbs().maxCoeff(), 1e-15) << chain.name() << ", trial " << trial;
-    }
+    EXPECT_FALSE(Workspace<double>(chain).z_axis_form) << chain.name();
+    ExpectFramesAreTheProductOfTheSegmentTransforms(chain, rng);
   }
+}
+
+// Revolute joints about the coordinate axes and their opposites (the −z and −x axes of
+// ROS-Industrial's URDFs, diagrams/robots/kr6r700.urdf) take the fast paths of each kind.
+TEST(SignedAxisForwardKinematicsTest, FramesAreTheProductOfTheSegmentTransforms) {
+  std::mt19937 rng(6);
+  const Eigen::Vector3d axes[] = {-Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ(),
+                                  Eigen::Vector3d::UnitX(),  -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  const AxisKind kinds[] = {AxisKind::kMinusX, AxisKind::kY,      AxisKind::kMinusZ,
+                            AxisKind::kX,      AxisKind::kMinusY, AxisKind::kZ};
+  std::uniform_real_distribution<double> offset(-0.3, 0.3);
+  std::vector<Segment> segments(6);
+  for (size_t i = 0; i < segments.size(); ++i) {
+    segments[i].joint.name = "joint" + std::to_string(i + 1);
+    segments[i].joint.axis = axes[i];
+    segments[i].joint.placement.linear() = testing::RandomRotation(rng);
+    segments[i].joint.placement.translation() << offset(rng), offset(rng), offset(rng);
+  }
+  const Chain chain("signed axes", segments);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(chain.constants(i).axis_kind, kinds[i]) << "joint " << i;
+  ExpectFramesAreTheProductOfTheSegmentTransforms(chain, rng);
 }
 
 // A prismatic joint moves the tool by q along its axis: on the Cartesian arm the tool point
