@@ -12,6 +12,25 @@ rled_add_benchmark(manipulator_benchmark
     "BM_Rled_NumericInverseKinematics$:failure_rate==0")
 target_include_directories(manipulator_benchmark PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 
+# rled against KDL on every shipped arm, both read from the same URDF (KDL through
+# kdl_parser, as tests/systems/parsers/kdl_cross_check_test): each pair agrees before it is
+# timed (the benchmark fails otherwise), and rled is at least 3x faster on every call and arm,
+# both timed in alternating blocks of the same states in the same run.
+find_package(urdfdom REQUIRED CONFIG)
+find_library(RLED_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+set(robot_files_calls ToolPose Jacobian JacobianDot MassMatrix Rnea Gravity ForwardDynamics)
+set(robot_files_expectations "")
+foreach(call IN LISTS robot_files_calls)
+  list(APPEND robot_files_expectations "BM_${call}/:max_abs_diff_vs_rled<1e-9" "BM_${call}/:kdl_over_rled>=3")
+endforeach()
+rled_add_benchmark(robot_files_benchmark
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/robot_files_benchmark.cc
+  LIBS rled::parsers ${orocos_kdl_LIBRARIES} ${RLED_KDL_PARSER_LIBRARY} urdfdom::urdfdom_model
+  EXPECT ${robot_files_expectations})
+target_include_directories(robot_files_benchmark PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_compile_definitions(robot_files_benchmark PRIVATE RLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           EIGEN_MALLOC_ALREADY_ALIGNED=1)
+
 # The analytic IK of the OPW test arms (tests/systems/manipulator/test_arms.h), against the
 # geometric method and KDL's LMA in the same run. The bounds: the solutions reproduce their
 # poses and agree with the geometric method; the time is within 3× of the geometric

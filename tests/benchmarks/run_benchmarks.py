@@ -4,9 +4,10 @@
 Builds nothing: it runs the programs of an existing build (default build/release, made by
 `cmake --preset release && cmake --build --preset release`) with JSON output and writes one
 table per program, each figure next to its peer measured in the same run (the framework
-against the same arithmetic written by hand, the arm's math against Orocos KDL, the
-reference scenario against its tight run, tuning on 1 thread against 2), since the machines
-are shared and absolute times drift. The header says when, on which CPU and at which commit.
+against the same arithmetic written by hand, the arm's math against Orocos KDL on the
+paper's arm and on every arm of diagrams/robots/, the reference scenario against its tight
+run, tuning on 1 thread against 2), since the machines are shared and absolute times drift.
+The header says when, on which CPU and at which commit.
 
   python3 tests/benchmarks/run_benchmarks.py [--build-dir build/release] [--output docs/benchmarks.md]
                                               [--repetitions 3] [--quick]
@@ -41,6 +42,7 @@ class Program:
 PROGRAMS = [
     Program("framework_benchmark", True, {}, {}),
     Program("manipulator_benchmark", True, {}, {}),
+    Program("robot_files_benchmark", True, {}, {}),
     Program("analytic_ik_benchmark", True, {}, {}),
     Program("ur_ik_benchmark", True, {}, {}),
     # The from-scratch study on 10,000 poses per arm, as TRAC-IK's benchmark.
@@ -172,6 +174,40 @@ def manipulator_section(runs):
     return "\n".join(text)
 
 
+# (label, benchmark) of robot_files_benchmark, and its arms (diagrams/robots/<arm>.urdf).
+ROBOT_FILES_CALLS = [
+    ("tool pose", "BM_ToolPose"),
+    ("Jacobian", "BM_Jacobian"),
+    ("J̇", "BM_JacobianDot"),
+    ("M (CRBA vs JntToMass)", "BM_MassMatrix"),
+    ("RNEA", "BM_Rnea"),
+    ("g(q) (vs JntToGravity)", "BM_Gravity"),
+    ("forward dynamics (ABA vs ChainFdSolver_RNE)", "BM_ForwardDynamics"),
+]
+ROBOT_FILES_ARMS = ["paper_arm", "puma560", "ur5", "kr6r700", "panda"]
+
+
+def robot_files_section(runs):
+    ratios, times, worst = [], [], 0.0
+    for label, name in ROBOT_FILES_CALLS:
+        cells = [runs.get(f"{name}/{arm}") for arm in ROBOT_FILES_ARMS]
+        if all(r is None for r in cells):
+            continue
+        ratios.append([label] + [fmt(r["kdl_over_rled"]) if r else "" for r in cells])
+        times.append([label] + [f"{fmt(r['rled_ns'])} / {fmt(r['kdl_ns'])}" if r else "" for r in cells])
+        worst = max([worst] + [r["max_abs_diff_vs_rled"] for r in cells if r])
+    return "\n".join(["## Every shipped arm against Orocos KDL (`robot_files_benchmark`)", "",
+                       "Each arm of diagrams/robots/ read from its URDF by both libraries (rled's LoadRobot, KDL's "
+                       "kdl_parser), 64 random states per call, the two libraries timed in alternating blocks of "
+                       "the same states (thread CPU time per call). Speed-up = KDL / rled; target ≥ 3 on every call "
+                       "and arm. KDL's JntToCoriolis (the vector C q̇) has no rled peer and is not timed.", "",
+                       table(["call"] + ROBOT_FILES_ARMS, ratios), "",
+                       "rled ns / KDL ns per call:", "",
+                       table(["call"] + ROBOT_FILES_ARMS, times), "",
+                       f"Agreement: the largest difference between the two libraries' outputs over every call, "
+                       f"arm and state: {fmt(worst)} (in the outputs' units)."])
+
+
 def analytic_ik_section(runs):
     rows = []
     for name, r in runs.items():
@@ -296,6 +332,7 @@ def tuning_section(runs):
 SECTIONS = {
     "framework_benchmark": framework_section,
     "manipulator_benchmark": manipulator_section,
+    "robot_files_benchmark": robot_files_section,
     "analytic_ik_benchmark": analytic_ik_section,
     "ur_ik_benchmark": ur_ik_section,
     "numeric_ik_benchmark": numeric_ik_section,
