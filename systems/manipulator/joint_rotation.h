@@ -49,13 +49,13 @@ template <class S>
       out.col(2) = s * R.col(0) + c * R.col(2);
       return;
     case AxisKind::kMinusX:
-      RightMultiplyByJointRotation(R, AxisKind::kX, axis, c, -s, out);
+      RightMultiplyByJointRotation(R, AxisKind::kX, axis, c, S(-s), out);
       return;
     case AxisKind::kMinusY:
-      RightMultiplyByJointRotation(R, AxisKind::kY, axis, c, -s, out);
+      RightMultiplyByJointRotation(R, AxisKind::kY, axis, c, S(-s), out);
       return;
     case AxisKind::kMinusZ:
-      RightMultiplyByJointRotation(R, AxisKind::kZ, axis, c, -s, out);
+      RightMultiplyByJointRotation(R, AxisKind::kZ, axis, c, S(-s), out);
       return;
     case AxisKind::kGeneral: {
       // Rodrigues: Rot = c I + s [a]× + (1 − c) a aᵀ.
@@ -101,13 +101,13 @@ template <class S>
       return;
     }
     case AxisKind::kMinusX:
-      RightMultiplyByJointRotationInPlace(R, AxisKind::kX, axis, c, -s);
+      RightMultiplyByJointRotationInPlace(R, AxisKind::kX, axis, c, S(-s));
       return;
     case AxisKind::kMinusY:
-      RightMultiplyByJointRotationInPlace(R, AxisKind::kY, axis, c, -s);
+      RightMultiplyByJointRotationInPlace(R, AxisKind::kY, axis, c, S(-s));
       return;
     case AxisKind::kMinusZ:
-      RightMultiplyByJointRotationInPlace(R, AxisKind::kZ, axis, c, -s);
+      RightMultiplyByJointRotationInPlace(R, AxisKind::kZ, axis, c, S(-s));
       return;
     case AxisKind::kGeneral: {
       Matrix3<S> out;
