@@ -11,8 +11,9 @@
 // outputs (to 1e-9 in the outputs' units; otherwise it fails with SkipWithError, naming
 // the arm, the call and the state), then times blocks of the same kStates states in each
 // library alternately (thread CPU time), so that the host's speed, which drifts on a
-// shared machine, is the same for both. Counters: "rled_ns" and "kdl_ns" per call in each
-// library's fastest block, "kdl_over_rled" their ratio, "max_abs_diff_vs_rled" the
+// shared machine (a process on the core's hyperthread sibling slows either library's blocks,
+// so that a fastest block is luck), is the same for both on the average. Counters:
+// "rled_ns" and "kdl_ns" per call, "kdl_over_rled" their ratio, "max_abs_diff_vs_rled" the
 // agreement. The time Google Benchmark reports is that of one block of each library.
 //
 //   build/<preset>/tests/benchmarks/robot_files_benchmark [--benchmark_filter=...]
@@ -24,7 +25,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <random>
 #include <string>
 #include <utility>
@@ -166,19 +166,18 @@ void Compare(benchmark::State& state, const Arm& arm, const char* call, Rled rle
     }
     worst = std::max(worst, d);
   }
-  // The fastest block of each library: the mean of a run of milliseconds on a shared
-  // machine carries its interference, which falls on either library's blocks.
-  double rled_ns = std::numeric_limits<double>::infinity(), kdl_ns = rled_ns;
+  double rled_ns = 0.0, kdl_ns = 0.0;
   for (auto _ : state) {
     const double t0 = ThreadCpuNs();
     for (size_t k = 0; k < kStates; ++k) benchmark::DoNotOptimize(rled(k));
     const double t1 = ThreadCpuNs();
     for (size_t k = 0; k < kStates; ++k) benchmark::DoNotOptimize(kdl(k));
-    kdl_ns = std::min(kdl_ns, ThreadCpuNs() - t1);
-    rled_ns = std::min(rled_ns, t1 - t0);
+    kdl_ns += ThreadCpuNs() - t1;
+    rled_ns += t1 - t0;
   }
-  state.counters["rled_ns"] = rled_ns / kStates;
-  state.counters["kdl_ns"] = kdl_ns / kStates;
+  const double calls = static_cast<double>(state.iterations()) * kStates;
+  state.counters["rled_ns"] = rled_ns / calls;
+  state.counters["kdl_ns"] = kdl_ns / calls;
   state.counters["kdl_over_rled"] = kdl_ns / rled_ns;
   state.counters["max_abs_diff_vs_rled"] = worst;
   state.SetLabel(std::string(arm.name) + ", " + call);

@@ -199,7 +199,7 @@ def robot_files_section(runs):
     return "\n".join(["## Every shipped arm against Orocos KDL (`robot_files_benchmark`)", "",
                        "Each arm of diagrams/robots/ read from its URDF by both libraries (rled's LoadRobot, KDL's "
                        "kdl_parser), 64 random states per call, the two libraries timed in alternating blocks of "
-                       "the same states (thread CPU time per call in each library's fastest block of 64 calls). Speed-up = KDL / rled; target ≥ 3 on every call "
+                       "the same states (thread CPU time per call, averaged over the blocks). Speed-up = KDL / rled; target ≥ 3 on every call "
                        "and arm. KDL's JntToCoriolis (the vector C q̇) has no rled peer and is not timed.", "",
                        table(["call"] + ROBOT_FILES_ARMS, ratios), "",
                        "rled ns / KDL ns per call:", "",
