@@ -92,9 +92,19 @@ void RneaPasses(Workspace<S>& ws, bool with_velocity, bool with_acceleration, bo
       }
     } else if (with_velocity) {
       const Vector3<S> omega_parent_here = relative.R.transpose() * omega_parent;
-      omega = omega_parent_here + axis * ws.v[i];
-      omega_dot += omega_parent_here.cross(axis) * ws.v[i];
-      if (with_acceleration) omega_dot += axis * ws.a[i];
+      if (joint.axis_kind == AxisKind::kZ) {
+        // a_i = z (every joint of a DH-built chain): ω = ω_p + z q̇ and ω̇ += (ω_p × z) q̇ =
+        // (ω_p,y q̇, −ω_p,x q̇, 0) by their non-zero products only, the same values.
+        omega = omega_parent_here;
+        omega.z() += ws.v[i];
+        omega_dot.x() += omega_parent_here.y() * ws.v[i];
+        omega_dot.y() -= omega_parent_here.x() * ws.v[i];
+        if (with_acceleration) omega_dot.z() += ws.a[i];
+      } else {
+        omega = omega_parent_here + axis * ws.v[i];
+        omega_dot += omega_parent_here.cross(axis) * ws.v[i];
+        if (with_acceleration) omega_dot += axis * ws.a[i];
+      }
       const Vector3<S> parent_origin_acceleration = omega_dot_parent.cross(relative.p) +
                                                     omega_parent.cross(omega_parent.cross(relative.p)) +
                                                     acceleration_parent;
@@ -131,7 +141,9 @@ void RneaPasses(Workspace<S>& ws, bool with_velocity, bool with_acceleration, bo
       ws.moment[k] += child.R * ws.moment[k + 1] + child.p.cross(child_force);
     }
     // τ_i = a_iᵀ n_i, or a_iᵀ f_i (a force) for a prismatic joint, as in Craig.
-    S tau = kMixed && joint.prismatic ? joint.axis.dot(ws.force[k]) : joint.axis.dot(ws.moment[k]);
+    S tau = kMixed && joint.prismatic           ? joint.axis.dot(ws.force[k])
+            : joint.axis_kind == AxisKind::kZ ? ws.moment[k].z()  // zᵀ n_i
+                                              : joint.axis.dot(ws.moment[k]);
     if (with_acceleration) tau += joint.rotor_inertia * ws.a[i];
     if (with_velocity && friction == Friction::kIncluded) tau += joint.viscous_friction * ws.v[i];
     ws.tau[i] = tau;

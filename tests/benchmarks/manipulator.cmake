@@ -14,22 +14,16 @@ target_include_directories(manipulator_benchmark PRIVATE ${orocos_kdl_INCLUDE_DI
 
 # rled against KDL on every shipped arm, both read from the same URDF (KDL through
 # kdl_parser, as tests/systems/parsers/kdl_cross_check_test): each pair agrees before it is
-# timed (the benchmark fails otherwise), and rled is at least 3x faster on every call and arm
-# but the RNEA (below), both timed in alternating blocks of the same states in the same run.
+# timed (the benchmark fails otherwise), and rled is at least 3x faster on every call and arm,
+# both timed in alternating blocks of the same states in the same run.
 find_package(urdfdom REQUIRED CONFIG)
 find_library(RLED_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
-set(robot_files_calls ToolPose Jacobian JacobianDot MassMatrix Gravity ForwardDynamics)
+set(robot_files_calls ToolPose Jacobian JacobianDot MassMatrix Rnea Gravity ForwardDynamics)
 set(robot_files_expectations "")
-foreach(call IN LISTS robot_files_calls Rnea)
-  list(APPEND robot_files_expectations "BM_${call}/:max_abs_diff_vs_rled<1e-9")
-endforeach()
 foreach(call IN LISTS robot_files_calls)
+  list(APPEND robot_files_expectations "BM_${call}/:max_abs_diff_vs_rled<1e-9")
   list(APPEND robot_files_expectations "BM_${call}/:kdl_over_rled>=3")
 endforeach()
-# The RNEA misses the target of 3 on a loaded machine (docs/benchmarks.md has its ratio on
-# each arm), as on the paper's arm in manipulator_benchmark: its bound stays below the
-# target until the RNEA is faster, and still fails on a regression of a fifth.
-list(APPEND robot_files_expectations "BM_Rnea/:kdl_over_rled>=2.5")
 rled_add_benchmark(robot_files_benchmark
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/robot_files_benchmark.cc
   LIBS rled::parsers ${orocos_kdl_LIBRARIES} ${RLED_KDL_PARSER_LIBRARY} urdfdom::urdfdom_model
