@@ -10,8 +10,12 @@
 ///    unwrap reference, a discrete state, so that q_d stays a function of (t, inputs,
 ///    discrete state): a non-redundant arm's solution near the seed is locally unique, so
 ///    q_d does not jump when the reference moves (it changes within the solver's tolerance).
+///    From a seed farther away the solve can reach another IK branch (the elbow flipped), so
+///    each solver declares the seed distance it handles (max_seed_offset), and the block
+///    keeps its reference within it and rejects a solution beyond it.
 /// diagrams/ik_factory.h chooses one for the scenario's arm.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -41,6 +45,12 @@ class IkSolver {
   virtual int num_joints() const = 0;
   /// "analytic solution 2 (GeometricInverseKinematics)", for messages.
   virtual std::string Describe() const = 0;
+  /// The per-joint distance ‖q − seed‖∞ (rad) within which Solve returns the solution on
+  /// the seed's IK branch, the one nearest the seed: a solution farther from its seed may be
+  /// another branch. +∞ for a solver that does not use the seed (an analytic one tracks its
+  /// solution number). The IK block keeps its seed within this distance of q_d and fails
+  /// on a solution beyond it (JointSpaceReference).
+  virtual double max_seed_offset() const = 0;
   /// A new scratch for Solve, or null when the solver needs none (then Solve takes null).
   /// Allocates: make it once per caller, at context creation.
   virtual std::unique_ptr<Scratch> MakeScratch() const { return nullptr; }
@@ -115,6 +125,8 @@ class AnalyticIkSolver final : public IkSolver {
   std::string Describe() const override {
     return "analytic solution " + std::to_string(number_) + " (" + name_ + ")";
   }
+  /// The seed is not used: every seed gives the tracked solution.
+  double max_seed_offset() const override { return std::numeric_limits<double>::infinity(); }
   const Analytic& solver() const { return solver_; }
   int solution_number() const { return number_; }
 
@@ -143,14 +155,20 @@ class AnalyticIkSolver final : public IkSolver {
 /// allocates nothing unless it fails (LmIkResult::reason names the status and the joint
 /// at its limit).
 ///
-/// The seed is the IK block's unwrap reference, a q_d of the same path up to about π/4 per
-/// joint from the solution. A non-redundant arm's solution is locally unique away from
-/// its singular postures, and every seed within π/4 (2-norm) of it leads to it; so do
-/// those of the π/4 box per joint but for a few corners about as near another solution
-/// (docs/manipulator.md, "Inverse kinematics for the IK block";
-/// tests/systems/manipulator/ik_solver_test.cc).
+/// The seed is the IK block's unwrap reference, a q_d of the same path. A non-redundant
+/// arm's solution is locally unique away from its singular postures, and every seed within
+/// π/4 (2-norm) of it leads to it; but a few corners of the π/4 box per joint are about as
+/// near another solution (the elbow flipped) and lead there. Within the box of
+/// kMaxSeedOffset every seed leads to the solution (docs/manipulator.md, "Inverse
+/// kinematics for the IK block"; tests/systems/manipulator/ik_solver_test.cc).
 class LevenbergMarquardtIkSolver final : public IkSolver {
  public:
+  /// max_seed_offset: 0.3 rad. On random well-conditioned postures of the test arms (the
+  /// offset-wrist arm, the Panda with joint 3 locked) the first seeds that reach another
+  /// branch are in the 0.6 rad box, none in 100,000 of the 0.5 rad box; 0.3 rad keeps a
+  /// margin of 2 to the first.
+  static constexpr double kMaxSeedOffset = 0.3;
+
   /// The tolerances of the IK block: 1e-12 m and 1e-12 rad. The joint error of a converged
   /// solve is about ‖J⁻¹‖ times the pose error, so for ‖J⁻¹‖ up to 100 q_d is right to
   /// 1e-10 rad, far below the steady error the ASMC's boundary layer allows (Φ/λ²,
@@ -169,6 +187,7 @@ class LevenbergMarquardtIkSolver final : public IkSolver {
 
   int num_joints() const override { return chain_.num_joints(); }
   std::string Describe() const override { return "numeric (Levenberg–Marquardt from the seed)"; }
+  double max_seed_offset() const override { return kMaxSeedOffset; }
   /// A workspace of the chain.
   std::unique_ptr<Scratch> MakeScratch() const override;
 
@@ -193,6 +212,10 @@ class NumericIkSolver final : public IkSolver {
   explicit NumericIkSolver(const Chain& chain, NumericIkOptions options = {}) : ik_(chain, options) {}
   int num_joints() const override { return ik_.chain().num_joints(); }
   std::string Describe() const override { return "numeric (NumericInverseKinematics, Ipopt)"; }
+  /// LM's: a local solve of the same least-squares pose error from the same seed, which the
+  /// tests check reaches LM's solution (its own solves cost too much to measure the box on
+  /// 100,000 seeds).
+  double max_seed_offset() const override { return LevenbergMarquardtIkSolver::kMaxSeedOffset; }
 
  protected:
   bool DoSolve(const Eigen::Isometry3d& tool_pose, const JointVectord& seed, Scratch*, JointVectord& q,

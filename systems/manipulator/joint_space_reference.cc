@@ -81,6 +81,13 @@ JointSpaceReference::JointSpaceReference(std::string name, Chain chain, std::sha
                                 std::to_string(ik_->num_joints()) + " joints, the " +
                                 (lock_ ? "reduced chain " : "chain ") + std::to_string(reduced_.num_joints()));
   }
+  seed_radius_ = ik_->max_seed_offset();
+  if (!(seed_radius_ > 0)) {
+    throw std::invalid_argument(who + ": the IK solver (" + ik_->Describe() +
+                                ") declares a seed distance (max_seed_offset) that is not positive: " +
+                                std::to_string(seed_radius_));
+  }
+  move_offset_ = std::min(std::numbers::pi / 4, seed_radius_ / 2);
   if (!(options_.unwrap_period > 0) || !std::isfinite(options_.unwrap_period)) {
     throw std::invalid_argument(who + ": unwrap_period must be positive and finite, got " +
                                 std::to_string(options_.unwrap_period));
@@ -118,6 +125,36 @@ void JointSpaceReference::Fail(const Context& context, const std::string& cause)
 }
 
 const JointSpaceReference::Cache& JointSpaceReference::Evaluate(const Context& context) const {
+  const Cache& cache = EvaluateUnchecked(context);
+  if (std::isfinite(seed_radius_)) CheckSeedOffset(context, cache);
+  return cache;
+}
+
+void JointSpaceReference::CheckSeedOffset(const Context& context, const Cache& cache) const {
+  // The seed is the reference (when there is one): a solution beyond the distance the
+  // solver handles from its seed may be on another IK branch, and is not served.
+  const auto reference = context.get_discrete_state();
+  if (reference[0] == 0.0) return;
+  int farthest = 0;
+  for (int j = 1; j < 6; ++j) {
+    if (std::abs(cache.q[j] - reference[1 + j]) > std::abs(cache.q[farthest] - reference[1 + farthest])) farthest = j;
+  }
+  const double offset = std::abs(cache.q[farthest] - reference[1 + farthest]);
+  if (offset <= seed_radius_) return;
+  std::ostringstream cause;
+  cause << "the numeric IK reached a solution " << offset << " rad from its seed at joint " << JointNumber(farthest)
+        << " (q_d = " << cache.q[farthest] << " rad, seed = unwrap reference = " << reference[1 + farthest]
+        << " rad), beyond the " << seed_radius_ << " rad its solver (" << ik_->Describe()
+        << ") handles: another IK branch, or a path faster than the unwrap period of " << options_.unwrap_period
+        << " s allows: shorten unwrap_period (a scenario's ik.unwrap_period_s)";
+  Fail(context, cause.str());
+}
+
+int JointSpaceReference::JointNumber(int free_index) const {
+  return 1 + (lock_ ? lock_->free_joints()[static_cast<size_t>(free_index)] : free_index);
+}
+
+const JointSpaceReference::Cache& JointSpaceReference::EvaluateUnchecked(const Context& context) const {
   Cache& cache = context.get_mutable_record<Cache>(cache_record_);
   const Eigen::VectorXd& position = get_input_port(kPositionInput).Eval(context);
   const Eigen::VectorXd& rotation = get_input_port(kRotationInput).Eval(context);
@@ -261,27 +298,39 @@ void JointSpaceReference::CalcQdddot(const Context& context, Eigen::Ref<Eigen::V
 }
 
 void JointSpaceReference::UpdateReference(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const {
-  const Cache& cache = Evaluate(context);
-  // The reference stays where it is while every joint of q_d is within π/4 of it, so
-  // that most updates change nothing and the simulator keeps the integrator's history
-  // (Simulator step 1). Moving it never changes q_d: the new reference is q_d itself,
-  // on the same 2π branch. Safe while no joint moves by π/2 within one period: from
-  // less than π/4 it stays below 3π/4 < π, the point where the branch would flip.
+  // Unchecked: a joint beyond the solver's seed distance is this update's error, which
+  // says the period is too long for the path.
+  const Cache& cache = EvaluateUnchecked(context);
+  // The reference stays where it is while every joint of q_d is within move_offset_ of it
+  // (π/4, or half the solver's seed distance r if less), so that most updates change
+  // nothing and the simulator keeps the integrator's history (Simulator step 1). Moving it
+  // never changes q_d: the new reference is q_d itself, on the same 2π branch. Safe while
+  // no joint moves by π/2 within one period: from less than π/4 it stays below 3π/4 < π,
+  // the point where the 2π branch would flip; and, for a seeded solver, while no joint
+  // moves by r/2 within one period: from less than r/2 the seed stays within r of q_d.
   if (next[0] != 0.0) {
     double farthest = 0.0;
     for (int j = 0; j < 6; ++j) {
       const double offset = std::abs(cache.q[j] - next[1 + j]);
+      if (offset > seed_radius_) {
+        std::ostringstream cause;
+        cause << "joint " << JointNumber(j) << " of q_d is " << offset << " rad from its unwrap reference after one"
+              << " unwrap period of " << options_.unwrap_period << " s, beyond the " << seed_radius_
+              << " rad its IK solver (" << ik_->Describe() << ") handles from its seed (so it moved by more than "
+              << seed_radius_ / 2 << " rad within one period; less is safe): shorten unwrap_period (a scenario's"
+              << " ik.unwrap_period_s)";
+        Fail(context, cause.str());
+      }
       if (offset >= 3 * std::numbers::pi / 4) {
         std::ostringstream cause;
-        const int joint = lock_ ? lock_->free_joints()[static_cast<size_t>(j)] : j;
-        cause << "joint " << (joint + 1) << " of q_d is " << offset << " rad from its unwrap reference after one unwrap"
+        cause << "joint " << JointNumber(j) << " of q_d is " << offset << " rad from its unwrap reference after one unwrap"
               << " period of " << options_.unwrap_period << " s (it moved by π/2 or more; at most π/2 is safe):"
               << " shorten unwrap_period";
         Fail(context, cause.str());
       }
       farthest = std::max(farthest, offset);
     }
-    if (farthest < std::numbers::pi / 4) return;
+    if (farthest < move_offset_) return;
   }
   next[0] = 1.0;
   next.tail(6) = cache.q;

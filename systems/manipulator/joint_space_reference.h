@@ -28,9 +28,10 @@ struct JointSpaceReferenceOptions {
   /// (54)/(55) of docs/model.md §3).
   bool with_jerk = false;
   /// Period (s) of the discrete update that checks the unwrapping reference and moves it
-  /// to the current q_d once a joint is π/4 or more away from it. Between two updates
-  /// every joint of q_d must move by less than π/2 (checked: an update that finds a
-  /// joint 3π/4 or more from the reference throws).
+  /// to the current q_d once a joint is min(π/4, r/2) or more away from it, r the solver's
+  /// seed distance (IkSolver::max_seed_offset; +∞ for an analytic solver). Between two
+  /// updates every joint of q_d must move by less than π/2 and less than r/2 (checked: an
+  /// update that finds a joint 3π/4 or more, or more than r, from the reference throws).
   double unwrap_period = 1e-3;
   /// The unwrapping reference at t = 0, e.g. the arm's q(0): n entries (the locked joints'
   /// are not used). Empty: the first solution found is used wrapped to (−π, π].
@@ -73,15 +74,24 @@ struct JointSpaceReferenceOptions {
 ///
 /// Branch continuity: IK returns angles in (−π, π]; each joint of q_d is the 2π branch of
 /// the tracked solution nearest the reference q_ref, a discrete state that a periodic
-/// update (every `unwrap_period`) moves to the current q_d when a joint has gone π/4
-/// from it (an update that moves nothing leaves the integrator's history intact, and
-/// moving it leaves q_d unchanged). The outputs are thus a
-/// function of (t, inputs, discrete state) only, not of the order in which an integrator
-/// evaluates trial times. Discrete state: [has_reference (0/1), q_ref (6, the free joints)].
+/// update (every `unwrap_period`) moves to the current q_d when a joint has gone
+/// min(π/4, r/2) from it, r = ik_solver().max_seed_offset() (an update that moves nothing
+/// leaves the integrator's history intact, and moving it leaves q_d unchanged). The outputs
+/// are thus a function of (t, inputs, discrete state) only, not of the order in which an
+/// integrator evaluates trial times. Discrete state: [has_reference (0/1), q_ref (6, the
+/// free joints)].
+///
+/// IK branch: q_ref is also the solver's seed. A numeric solver declares r, the distance
+/// ‖q − seed‖∞ within which its solution is the seed's IK branch; an analytic one ignores
+/// the seed (r = +∞). An evaluation whose q_d has a joint farther than r from q_ref fails
+/// rather than serving a solution that may be another branch (the elbow flipped), and an
+/// update that finds one fails naming the period: moving q_ref at r/2 keeps the seed within
+/// r of q_d while no joint moves by r/2 within one period.
 ///
 /// Failures are rled::SimulationError with the time, the cause and the block path: the
 /// tracked solution does not exist (IkResult::reason(): unreachable, or the wrist centre on
-/// the base axis), the wrist is singular, or J is too ill-conditioned (its condition number).
+/// the base axis), the wrist is singular, J is too ill-conditioned (its condition number),
+/// or q_d is farther from the seed than the solver handles (the joint, q_d and the seed).
 ///
 /// The results for one (t, inputs, q_ref) are kept in a per-context record, so the four
 /// outputs cost one IK and one conversion; the record also holds the solver's scratch
@@ -132,7 +142,13 @@ class JointSpaceReference final : public LeafSystem {
   // A rate of the reduced chain as the n-entry output (the locked joints' zero).
   void ExpandRate(const Vector6d& rate, Eigen::Ref<Eigen::VectorXd> y) const;
   void UpdateReference(const Context& context, Eigen::Ref<Eigen::VectorXd> next) const;
+  // The evaluation, failing if q_d is farther from the seed than the solver handles
+  // (CheckSeedOffset); EvaluateUnchecked is the same without that check.
   const Cache& Evaluate(const Context& context) const;
+  const Cache& EvaluateUnchecked(const Context& context) const;
+  void CheckSeedOffset(const Context& context, const Cache& cache) const;
+  // The 1-based joint number in the arm's chain of a reduced-chain joint (0-based).
+  int JointNumber(int free_index) const;
   // Whether a kept evaluation (the record, options().precomputed) may be served: the
   // context's caching switch, the one check of this block's memos.
   static bool MayReuse(const Context& context) { return context.is_caching_enabled(); }
@@ -143,6 +159,8 @@ class JointSpaceReference final : public LeafSystem {
   Chain reduced_;
   std::shared_ptr<const IkSolver> ik_;
   JointSpaceReferenceOptions options_;
+  double seed_radius_ = 0;  ///< ik_->max_seed_offset(): +∞ for a solver that ignores the seed
+  double move_offset_ = 0;  ///< the reference moves once a joint is this far: min(π/4, seed_radius_/2)
   int cache_record_ = -1;
 };
 

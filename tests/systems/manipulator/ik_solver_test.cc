@@ -9,12 +9,14 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "rled/systems/manipulator/forward_kinematics.h"
 #include "rled/systems/manipulator/jacobian.h"
+#include "rled/systems/manipulator/joint_lock.h"
 #include "rled/systems/manipulator/operational_space.h"
 #include "rled/systems/manipulator/opw_inverse_kinematics.h"
 #include "rled/systems/manipulator/ur_inverse_kinematics.h"
@@ -131,6 +133,69 @@ TEST_F(OffsetWristIkTest, EverySeedWithinAQuarterTurnPerJointGivesTheSolutionNea
   }
   EXPECT_LT(worst_pose, 1e-12);
   EXPECT_LE(others, 5) << "of 10,000";
+}
+
+// The seed distance the LM solver declares (max_seed_offset, the box ‖seed − q‖∞ ≤ r):
+// from 100,000 random seeds in that box around 500 random postures, every solve returns
+// the generating q to 1e-10 rad, on the offset-wrist arm and on the Panda with joint 3
+// locked (the IK block's reduced chain for diagrams/scenarios/panda_operational.yaml).
+// Postures as RandomPosture: within 1.2 rad of a bent-elbow centre, cond J < 50, and r
+// inside the joint limits; the offset-wrist arm's away from its singular postures.
+int BranchChangesInTheSeedBox(const Chain& chain, const Vector6d& centre, bool offset_wrist, double r,
+                              int& failures) {
+  Workspace<double> ws(chain);
+  const LevenbergMarquardtIkSolver solver(chain);
+  const std::unique_ptr<IkSolver::Scratch> scratch = solver.MakeScratch();
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), v(-r, r);
+  int others = 0;
+  failures = 0;
+  for (int posture = 0; posture < 500; ++posture) {
+    JointVectord q_true(6);
+    for (;;) {
+      for (int j = 0; j < 6; ++j) q_true[j] = centre[j] + (offset_wrist && j == 2 ? 0.7 : 1.2) * u(rng);
+      if (offset_wrist && (q_true[2] < 0.9 || q_true[2] > 2.2 || q_true[4] < 0.95 || q_true[4] > 2.19)) continue;
+      if (((q_true - chain.lower_limits()).array() < r).any() || ((chain.upper_limits() - q_true).array() < r).any()) {
+        continue;
+      }
+      if (JacobianConditionNumber(ComputeJacobian(chain, ws, q_true)) < 50) break;
+    }
+    const Eigen::Isometry3d pose = ToolPose(chain, ws, q_true);
+    for (int s = 0; s < 200; ++s) {
+      JointVectord seed(6);
+      for (int j = 0; j < 6; ++j) seed[j] = q_true[j] + v(rng);
+      JointVectord q(6);
+      std::string why;
+      if (!solver.Solve(pose, seed, scratch.get(), q, why)) {
+        ++failures;
+      } else if ((q - q_true).cwiseAbs().maxCoeff() > 1e-10) {
+        ++others;
+      }
+    }
+  }
+  return others;
+}
+
+TEST(LevenbergMarquardtSeedDistanceTest, NoSeedWithinTheDeclaredDistanceReachesAnotherBranch) {
+  const double r = LevenbergMarquardtIkSolver(OffsetWristArm()).max_seed_offset();
+  EXPECT_EQ(r, LevenbergMarquardtIkSolver::kMaxSeedOffset);
+  int failures = 0;
+  EXPECT_EQ(BranchChangesInTheSeedBox(OffsetWristArm(), (Vector6d() << 0.0, 0.5, 1.6, 0.0, 1.2, 0.0).finished(),
+                                      true, r, failures),
+            0)
+      << "of 100,000, offset-wrist arm";
+  EXPECT_EQ(failures, 0);
+  const Chain panda = LockJoints(
+      parsers::LoadRobot(std::string(RLED_SOURCE_DIR) + "/diagrams/robots/panda.urdf", "panda_link0", "panda_link8")
+          .chain,
+      {{2, 0.0}});
+  // Centred on the ready posture (Franka's, joint 3 removed).
+  const Vector6d ready = (Vector6d() << 0.0, -std::numbers::pi / 4, -3 * std::numbers::pi / 4, 0.0,
+                          std::numbers::pi / 2, std::numbers::pi / 4).finished();
+  EXPECT_EQ(BranchChangesInTheSeedBox(panda, ready, false, r, failures), 0) << "of 100,000, Panda";
+  EXPECT_EQ(failures, 0);
+  // The box of twice the distance is where branch changes begin: the measure can fail.
+  EXPECT_GT(BranchChangesInTheSeedBox(panda, ready, false, 2 * r, failures), 0) << "of 100,000, Panda, 2r";
 }
 
 // A peer: Ipopt's solution from the same seed (tolerance about 1e-9) is the same q.

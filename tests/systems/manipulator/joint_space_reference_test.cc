@@ -1,6 +1,7 @@
 #include "rled/systems/manipulator/joint_space_reference.h"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -268,6 +269,7 @@ class FakeSolver final : public IkSolver {
   explicit FakeSolver(int n, bool fail = false) : n_(n), fail_(fail) {}
   int num_joints() const override { return n_; }
   std::string Describe() const override { return "fake"; }
+  double max_seed_offset() const override { return std::numeric_limits<double>::infinity(); }
 
  protected:
   bool DoSolve(const Eigen::Isometry3d&, const JointVectord& seed, Scratch*, JointVectord& q,
@@ -384,18 +386,20 @@ TEST(JointSpaceReferenceLockedTest, TheFullChainsKinematicsHoldAtTheOutputs) {
   const Chain reduced = LockJoints(full, options.locked_joints);
   const trajectories::OperationalTrajectory path = trajectories::PaperTrajectory();
   Workspace<double> ws(full);
-  // The reference: the solver's answer near the paper arm's q at the path's start.
-  const JointVectord q_start = paper_arm::MakeInverseKinematics().SolveOne(
-      [&] {
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        pose.linear() = path.Rotation(0.0);
-        pose.translation() = path.Position(0.0);
-        return pose;
-      }(), 2).solutions[1];
+  // The reference, the solver's seed: the reduced chain's solution at the time evaluated
+  // from the paper arm's q there (a one-off solve), so within the solver's seed distance.
+  Eigen::Isometry3d pose_at = Eigen::Isometry3d::Identity();
+  pose_at.linear() = path.Rotation(0.5);
+  pose_at.translation() = path.Position(0.5);
+  const auto lm = std::make_shared<LevenbergMarquardtIkSolver>(reduced);
+  JointVectord q_start(6);
+  std::string why;
+  ASSERT_TRUE(lm->Solve(pose_at, paper_arm::MakeInverseKinematics().SolveOne(pose_at, 2).solutions[1], q_start, why))
+      << why;
   JointVectord reference(7);
   reference << q_start.head(3), 0.0, q_start.tail(3);
   options.initial_reference = reference;
-  const JointSpaceReference block("locked", full, std::make_shared<LevenbergMarquardtIkSolver>(reduced), options);
+  const JointSpaceReference block("locked", full, lm, options);
   auto context = block.CreateDefaultContext();
   FixPaperPathAt(block, context.get(), 0.5);
   VectorXd q(7), qdot(7), qddot(7);
@@ -560,9 +564,10 @@ TEST_F(NumericJointSpaceReferenceTest, TracksTheGeneratingPathAndItsDerivatives)
 }
 
 // The outputs are a function of (t, inputs, reference): evaluated at t2 then t1, or t1
-// then t2, in another context, they are the same bits.
+// then t2, in another context, they are the same bits (both times within the solver's
+// seed distance of the reference).
 TEST_F(NumericJointSpaceReferenceTest, OutputsDoNotDependOnEvaluationOrderOrContext) {
-  const double t1 = 0.4, t2 = 0.7;
+  const double t1 = 0.25, t2 = 0.3;
   FixAt(context_.get(), t2);
   const VectorXd q2 = Out(*context_, "q_d"), qd2 = Out(*context_, "qdot_d"), qdd2 = Out(*context_, "qddot_d");
   FixAt(context_.get(), t1);
@@ -584,7 +589,7 @@ TEST_F(NumericJointSpaceReferenceTest, OutputsDoNotDependOnEvaluationOrderOrCont
 // one context evaluated alone: no scratch is shared between contexts.
 TEST_F(NumericJointSpaceReferenceTest, ContextsInTwoThreadsShareNoScratch) {
   std::vector<double> times;
-  for (int k = 0; k < 300; ++k) times.push_back(0.002 * k);
+  for (int k = 0; k < 150; ++k) times.push_back(0.002 * k);  // q_d within 0.3 rad of the reference
   std::vector<VectorXd> alone;
   for (double t : times) {
     FixAt(context_.get(), t);
@@ -623,15 +628,87 @@ TEST_F(NumericJointSpaceReferenceTest, ContextsInTwoThreadsShareNoScratch) {
 
 TEST_F(NumericJointSpaceReferenceTest, EvaluationsAllocateNothing) {
   if (!rled::testing::CountsMalloc()) GTEST_SKIP() << rled::testing::kMallocCountUnavailable;
-  FixAt(context_.get(), 0.6);
+  FixAt(context_.get(), 0.2);
   Out(*context_, "q_d");
   VectorXd y(6);
   rled::testing::ScopedAllocationCount allocations;
   for (int k = 0; k < 10; ++k) {
-    context_->SetTime(0.6 + 1e-4 * k);  // a new key: solves again
+    context_->SetTime(0.2 + 1e-4 * k);  // a new key: solves again
     for (int port = 0; port < 4; ++port) block_.get_output_port(port).Calc(*context_, y);
   }
   EXPECT_EQ(allocations.count(), 0u);
+}
+
+// q*(0.5) has joint 1 at 0.43 rad from the reference q*(0), beyond the LM solver's seed
+// distance (0.3 rad): the evaluation fails rather than serve a solution that may be
+// another IK branch, naming the joint, q_d and the seed; the same state at an update is
+// the update's error, naming the period.
+TEST_F(NumericJointSpaceReferenceTest, ASolutionBeyondTheSeedDistanceIsAnError) {
+  EXPECT_EQ(solver_->max_seed_offset(), 0.3);
+  FixAt(context_.get(), 0.5);
+  const double q1 = QStar(0.5)[0];
+  ASSERT_GT(q1 - QStar(0.0)[0], 0.3);
+  EXPECT_THAT([&] { Out(*context_, "q_d"); },
+              ::testing::ThrowsMessage<SimulationError>(MatchesRegex(
+                  "JointSpaceReference 'ik' at t = 0.5 s: the numeric IK reached a solution 0.4314[0-9]* rad from its"
+                  " seed at joint 1 \\(q_d = 0.4314[0-9]* rad, seed = unwrap reference = 0 rad\\), beyond the 0.3 rad"
+                  " its solver \\(numeric \\(Levenberg–Marquardt from the seed\\)\\) handles: another IK branch, or"
+                  " a path faster than the unwrap period of 0.1 s allows: shorten unwrap_period \\(a scenario's"
+                  " ik.unwrap_period_s\\)")));
+  EXPECT_NEAR(q1, 0.431483, 1e-6);
+  EXPECT_THAT([&] { Update(context_.get()); },
+              ::testing::ThrowsMessage<SimulationError>(MatchesRegex(
+                  "JointSpaceReference 'ik' at t = 0.5 s: joint 1 of q_d is 0.4314[0-9]* rad from its unwrap reference"
+                  " after one unwrap period of 0.1 s, beyond the 0.3 rad its IK solver \\(numeric"
+                  " \\(Levenberg–Marquardt from the seed\\)\\) handles from its seed \\(so it moved by more than 0.15 rad"
+                  " within one period; less is safe\\): shorten unwrap_period \\(a scenario's ik.unwrap_period_s\\)")));
+  // Within the distance, the update moves the reference once a joint is r/2 = 0.15 rad
+  // from it, and not before.
+  FixAt(context_.get(), 0.1);  // joint 1 at 0.090 rad, the others nearer
+  ASSERT_LT((QStar(0.1) - QStar(0.0)).cwiseAbs().maxCoeff(), 0.15);
+  const VectorXd held = context_->get_discrete_state();
+  Update(context_.get());
+  EXPECT_EQ(context_->get_discrete_state(), held);
+  FixAt(context_.get(), 0.2);  // joint 1 at 0.179 rad
+  ASSERT_GT((QStar(0.2) - QStar(0.0)).cwiseAbs().maxCoeff(), 0.15);
+  const VectorXd q = Out(*context_, "q_d");
+  Update(context_.get());
+  EXPECT_EQ(context_->get_discrete_state().tail(6), q);
+  EXPECT_EQ(Out(*context_, "q_d"), q);
+}
+
+// A solver that declares a seed distance and answers another IK branch, 0.4 rad from the
+// seed at joint 3 (the elbow): the block fails at once, naming the joint and both values.
+class OtherBranchSolver final : public IkSolver {
+ public:
+  int num_joints() const override { return 6; }
+  std::string Describe() const override { return "other branch"; }
+  double max_seed_offset() const override { return 0.25; }
+
+ protected:
+  bool DoSolve(const Eigen::Isometry3d&, const JointVectord& seed, Scratch*, JointVectord& q,
+               std::string&) const override {
+    q = seed;
+    q[2] += 0.4;
+    return true;
+  }
+};
+
+TEST(JointSpaceReferenceSolverTest, ASolutionOnAnotherBranchIsAnErrorNamingTheJointAndBothValues) {
+  JointSpaceReferenceOptions options;
+  options.initial_reference = Vector6d::Constant(0.5);
+  const JointSpaceReference block("numeric", paper_arm::MakeChain(), std::make_shared<OtherBranchSolver>(), options);
+  auto context = block.CreateDefaultContext();
+  FixPaperPathAt(block, context.get(), 1.25);
+  VectorXd q(6);
+  EXPECT_THAT([&] { block.GetOutputPort("q_d").Calc(*context, q); },
+              ::testing::ThrowsMessage<SimulationError>(MatchesRegex(
+                  "JointSpaceReference 'numeric' at t = 1.25 s: the numeric IK reached a solution 0.4 rad from its seed"
+                  " at joint 3 \\(q_d = 0.9 rad, seed = unwrap reference = 0.5 rad\\), beyond the 0.25 rad its solver"
+                  " \\(other branch\\) handles: another IK branch, .*")));
+  // With caching disabled the check holds too: no evaluation serves the solution.
+  context->DisableCaching();
+  EXPECT_THROW(block.GetOutputPort("qdot_d").Calc(*context, q), SimulationError);
 }
 
 // An unreachable pose: a SimulationError naming the block, the time and the LM status.
