@@ -65,8 +65,9 @@ class OffsetWristIkTest : public ::testing::Test {
       if (JacobianConditionNumber(J) < 50) return q;
     }
   }
-  // A seed anywhere in the box ‖seed − q‖∞ ≤ π/4 (how far the IK block's unwrap reference
-  // can be from q_d before the periodic update moves it), or in the ball ‖seed − q‖ ≤ π/4.
+  // A seed anywhere in the box ‖seed − q‖∞ ≤ π/4 (how far the IK block lets its unwrap
+  // reference be from q_d for an analytic solver; beyond the LM solver's declared seed
+  // distance), or in the ball ‖seed − q‖ ≤ π/4.
   JointVectord SeedNear(const JointVectord& q, bool ball = false) {
     std::uniform_real_distribution<double> u(-std::numbers::pi / 4, std::numbers::pi / 4);
     for (;;) {
@@ -138,7 +139,8 @@ TEST_F(OffsetWristIkTest, EverySeedWithinAQuarterTurnPerJointGivesTheSolutionNea
 // The seed distance the LM solver declares (max_seed_offset, the box ‖seed − q‖∞ ≤ r):
 // from 100,000 random seeds in that box around 500 random postures, every solve returns
 // the generating q to 1e-10 rad, on the offset-wrist arm and on the Panda with joint 3
-// locked (the IK block's reduced chain for diagrams/scenarios/panda_operational.yaml).
+// locked (the IK block's reduced chain for diagrams/scenarios/panda_operational.yaml);
+// so do those of the 0.5 rad box, the margin, and in the 0.6 rad box some do not.
 // Postures as RandomPosture: within 1.2 rad of a bent-elbow centre, cond J < 50, and r
 // inside the joint limits; the offset-wrist arm's away from its singular postures.
 int BranchChangesInTheSeedBox(const Chain& chain, const Vector6d& centre, bool offset_wrist, double r,
@@ -194,7 +196,13 @@ TEST(LevenbergMarquardtSeedDistanceTest, NoSeedWithinTheDeclaredDistanceReachesA
                           std::numbers::pi / 2, std::numbers::pi / 4).finished();
   EXPECT_EQ(BranchChangesInTheSeedBox(panda, ready, false, r, failures), 0) << "of 100,000, Panda";
   EXPECT_EQ(failures, 0);
-  // The box of twice the distance is where branch changes begin: the measure can fail.
+  // The margin: none in the 0.5 rad box either, while in the box of 2r branch changes
+  // begin (the count can fail).
+  EXPECT_EQ(BranchChangesInTheSeedBox(OffsetWristArm(), (Vector6d() << 0.0, 0.5, 1.6, 0.0, 1.2, 0.0).finished(),
+                                      true, 0.5, failures),
+            0)
+      << "of 100,000, offset-wrist arm, 0.5 rad";
+  EXPECT_EQ(BranchChangesInTheSeedBox(panda, ready, false, 0.5, failures), 0) << "of 100,000, Panda, 0.5 rad";
   EXPECT_GT(BranchChangesInTheSeedBox(panda, ready, false, 2 * r, failures), 0) << "of 100,000, Panda, 2r";
 }
 
