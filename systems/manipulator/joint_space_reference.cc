@@ -316,8 +316,8 @@ void JointSpaceReference::UpdateReference(const Context& context, Eigen::Ref<Eig
         std::ostringstream cause;
         cause << "joint " << JointNumber(j) << " of q_d is " << offset << " rad from its unwrap reference after one"
               << " unwrap period of " << options_.unwrap_period << " s, beyond the " << seed_radius_
-              << " rad its IK solver (" << ik_->Describe() << ") handles from its seed (so it moved by more than "
-              << seed_radius_ / 2 << " rad within one period; less is safe): shorten unwrap_period (a scenario's"
+              << " rad its IK solver (" << ik_->Describe() << ") handles from its seed (a joint may move by less than "
+              << seed_radius_ / 2 << " rad within one period): shorten unwrap_period (a scenario's"
               << " ik.unwrap_period_s)";
         Fail(context, cause.str());
       }

@@ -660,8 +660,8 @@ TEST_F(NumericJointSpaceReferenceTest, ASolutionBeyondTheSeedDistanceIsAnError) 
               ::testing::ThrowsMessage<SimulationError>(MatchesRegex(
                   "JointSpaceReference 'ik' at t = 0.5 s: joint 1 of q_d is 0.4314[0-9]* rad from its unwrap reference"
                   " after one unwrap period of 0.1 s, beyond the 0.3 rad its IK solver \\(numeric"
-                  " \\(Levenberg–Marquardt from the seed\\)\\) handles from its seed \\(so it moved by more than 0.15 rad"
-                  " within one period; less is safe\\): shorten unwrap_period \\(a scenario's ik.unwrap_period_s\\)")));
+                  " \\(Levenberg–Marquardt from the seed\\)\\) handles from its seed \\(a joint may move by less than 0.15 rad"
+                  " within one period\\): shorten unwrap_period \\(a scenario's ik.unwrap_period_s\\)")));
   // Within the distance, the update moves the reference once a joint is r/2 = 0.15 rad
   // from it, and not before.
   FixAt(context_.get(), 0.1);  // joint 1 at 0.090 rad, the others nearer
@@ -681,9 +681,10 @@ TEST_F(NumericJointSpaceReferenceTest, ASolutionBeyondTheSeedDistanceIsAnError) 
 // seed at joint 3 (the elbow): the block fails at once, naming the joint and both values.
 class OtherBranchSolver final : public IkSolver {
  public:
+  explicit OtherBranchSolver(double seed_distance = 0.25) : seed_distance_(seed_distance) {}
   int num_joints() const override { return 6; }
   std::string Describe() const override { return "other branch"; }
-  double max_seed_offset() const override { return 0.25; }
+  double max_seed_offset() const override { return seed_distance_; }
 
  protected:
   bool DoSolve(const Eigen::Isometry3d&, const JointVectord& seed, Scratch*, JointVectord& q,
@@ -692,6 +693,9 @@ class OtherBranchSolver final : public IkSolver {
     q[2] += 0.4;
     return true;
   }
+
+ private:
+  double seed_distance_;
 };
 
 TEST(JointSpaceReferenceSolverTest, ASolutionOnAnotherBranchIsAnErrorNamingTheJointAndBothValues) {
@@ -709,6 +713,11 @@ TEST(JointSpaceReferenceSolverTest, ASolutionOnAnotherBranchIsAnErrorNamingTheJo
   // With caching disabled the check holds too: no evaluation serves the solution.
   context->DisableCaching();
   EXPECT_THROW(block.GetOutputPort("qdot_d").Calc(*context, q), SimulationError);
+  // A solver must declare a positive distance.
+  EXPECT_THAT([&] { JointSpaceReference("zero", paper_arm::MakeChain(), std::make_shared<OtherBranchSolver>(0.0)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
+                  "JointSpaceReference 'zero': the IK solver (other branch) declares a seed distance (max_seed_offset)"
+                  " that is not positive")));
 }
 
 // An unreachable pose: a SimulationError naming the block, the time and the LM status.
