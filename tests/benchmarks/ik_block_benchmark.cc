@@ -2,8 +2,9 @@
 // and rad) on a 6-joint arm of no closed-form class (tests/diagrams/data/offset_wrist.urdf),
 // against KDL's ChainIkSolverPos_LMA on the same poses from the same seeds, in the same run.
 // The poses are a smooth joint path sampled every 1 ms for 4 s; the seed of each is the
-// block's unwrap reference: q_d of an earlier sample, moved every 0.1 s once a joint is π/4
-// from it (JointSpaceReference), so most seeds are tens of milliseconds of motion behind.
+// block's unwrap reference: q_d of an earlier sample, moved every 0.1 s once a joint is
+// min(π/4, r/2) from it, r the solver's max_seed_offset (JointSpaceReference), so most seeds
+// are tens of milliseconds of motion behind.
 //
 //   taskset -c 1 build/release/tests/benchmarks/ik_block_benchmark
 #include <benchmark/benchmark.h>
@@ -44,7 +45,8 @@ struct Query {
 
 // The path of tests/systems/manipulator/joint_space_reference_test.cc (elbow bent, wrist
 // away from q5 = 0), and the block's reference rule for the seeds.
-std::vector<Query> BlockQueries(const Chain& chain) {
+std::vector<Query> BlockQueries(const Chain& chain, double max_seed_offset) {
+  const double move_at = std::min(std::numbers::pi / 4, max_seed_offset / 2);
   const double centre[6] = {0.0, 0.4, 1.5, 0.2, 1.5, 0.0}, amplitude[6] = {0.9, 0.3, 0.4, 0.5, 0.3, 0.6},
                omega[6] = {1.0, 1.3, 0.9, 1.7, 1.1, 2.0};
   Workspace<double> ws(chain);
@@ -55,7 +57,7 @@ std::vector<Query> BlockQueries(const Chain& chain) {
     JointVectord q(6);
     for (int j = 0; j < 6; ++j) q[j] = centre[j] + amplitude[j] * std::sin(omega[j] * t + 0.3 * j);
     if (k == 0) reference = q;
-    if (k % kUpdateEvery == 0 && (q - reference).cwiseAbs().maxCoeff() >= std::numbers::pi / 4) reference = q;
+    if (k % kUpdateEvery == 0 && (q - reference).cwiseAbs().maxCoeff() >= move_at) reference = q;
     queries.push_back({ToolPose(chain, ws, q), reference, q});
   }
   return queries;
@@ -66,8 +68,8 @@ void BM_IkBlockSolve(benchmark::State& state) {
       rled::parsers::LoadRobot(std::string(RLED_SOURCE_DIR) + "/tests/diagrams/data/offset_wrist.urdf", "base_link",
                                "tool0")
           .chain;
-  const std::vector<Query> queries = BlockQueries(chain);
   const LevenbergMarquardtIkSolver solver(chain);
+  const std::vector<Query> queries = BlockQueries(chain, solver.max_seed_offset());
   const auto scratch = solver.MakeScratch();
   const KDL::Chain kdl = ToKdlChain(chain);
   // KDL's eps is on its weighted error's norm; 1e-12 is below what its iteration reaches

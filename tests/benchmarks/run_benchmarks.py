@@ -45,6 +45,7 @@ PROGRAMS = [
     Program("robot_files_benchmark", True, {}, {}),
     Program("analytic_ik_benchmark", True, {}, {}),
     Program("ur_ik_benchmark", True, {}, {}),
+    Program("ik_block_benchmark", True, {}, {}),
     # The from-scratch study on 10,000 poses per arm, as TRAC-IK's benchmark.
     Program("numeric_ik_benchmark", True, {"RLED_IK_POSES": "10000"}, {"RLED_IK_POSES": "200"}),
     Program("reference_scenario_benchmark", True, {}, {"RLED_BENCH_DURATION": "0.5"}),
@@ -248,6 +249,21 @@ def ur_ik_section(runs):
                       table(["arm", "all 8, ns", "one, ns", "KDL LMA, ns", "LMA / all 8", "pose error"], rows)])
 
 
+def ik_block_section(runs):
+    r = runs.get("BM_IkBlockSolve/iterations:5")
+    if r is None:
+        return ""
+    rows = [["offset_wrist (6 joints, no closed form)", fmt(r["us_per_call"]), fmt(r["kdl_lma_us_per_call"]),
+             fmt(r["kdl_lma_over_rled"]), fmt(r["failure_rate"]), fmt(r["max_q_error_rad"])]]
+    return "\n".join(["## The IK block's numeric solver against KDL's LMA (`ik_block_benchmark`)", "",
+                      "LevenbergMarquardtIkSolver (tolerance 1e-12 m and rad) on 4,000 poses of a smooth joint path "
+                      "sampled every 1 ms, each seeded as the IK block seeds it (its unwrap reference), and KDL's "
+                      "ChainIkSolverPos_LMA (eps 1e-10) on the same poses from the same seeds; thread CPU time per "
+                      "solve. q error: the largest |q − generating q| of rled's solutions. Target: a solve far "
+                      "below an LMA solve (the ctest bound is 3×).", "",
+                      table(["arm", "rled, µs", "KDL LMA, µs", "LMA / rled", "rled failures", "q error, rad"], rows)])
+
+
 def numeric_ik_section(runs):
     arms = {"0": "paper's arm (6 joints, no limits)", "1": "Panda-class (7 joints, Franka's limits)"}
     tracking = []
@@ -335,6 +351,7 @@ SECTIONS = {
     "robot_files_benchmark": robot_files_section,
     "analytic_ik_benchmark": analytic_ik_section,
     "ur_ik_benchmark": ur_ik_section,
+    "ik_block_benchmark": ik_block_section,
     "numeric_ik_benchmark": numeric_ik_section,
     "reference_scenario_benchmark": reference_section,
     "tuning_benchmark": tuning_section,
