@@ -48,7 +48,8 @@ endfunction()
 # test runs under tests/benchmarks/check_benchmark.py, which fails on a benchmark's error
 # (Google Benchmark itself exits with 0 after SkipWithError), on a counter that is not
 # finite, and on a missed EXPECT ("NAME_REGEX:COUNTER OP BOUND", e.g.
-# "BM_Gain.*/64/:vs_hand_written<12"). Needs Python3_EXECUTABLE (tests/benchmarks).
+# "BM_Gain.*/64/:vs_hand_written<12"); a run that misses only EXPECTs is measured once
+# more and fails if it misses again. Needs Python3_EXECUTABLE (tests/benchmarks).
 function(rled_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;EXPECT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

@@ -12,6 +12,11 @@ when:
     of < <= > >= ==; every benchmark whose name matches NAME_REGEX (re.search) must have
     COUNTER, and it must satisfy the comparison; a regex that matches no benchmark fails.
 
+A run that misses only expectations (it exits with 0 and reports no error and no
+non-finite counter) is run once more, and fails if the second run misses any: a speed
+ratio measured for milliseconds on a shared machine can be preempted once, while a
+regression, or an accuracy bound (deterministic inputs), misses both runs.
+
   check_benchmark.py [--expect SPEC]... -- PROGRAM [ARGS...]
 """
 
@@ -49,6 +54,12 @@ def counters(record):
 
 def check(records, expectations):
     """Returns the list of failures, each naming the benchmark and the counter at fault."""
+    return check_records(records) + check_expectations(records, expectations)
+
+
+def check_records(records):
+    """The failures that do not depend on the expectations: no benchmark, an error, a
+    counter that is not finite."""
     failures = []
     if not records:
         failures.append("the program reported no benchmark")
@@ -60,6 +71,12 @@ def check(records, expectations):
         for counter, value in counters(r).items():
             if not math.isfinite(value):
                 failures.append(f"{name}: counter {counter} = {value} is not finite")
+    return failures
+
+
+def check_expectations(records, expectations):
+    """The missed expectations."""
+    failures = []
     for name_regex, counter, op, bound in expectations:
         matched = [r for r in records if re.search(name_regex, r.get("name", ""))]
         if not matched:
@@ -84,30 +101,48 @@ def main():
     if not command:
         raise SystemExit("check_benchmark: no program after --")
     expectations = [parse_expectation(e) for e in options.expect]
+    program = os.path.basename(command[0])
+    for attempt in (1, 2):
+        records, failure = run_program(command)
+        if failure is not None:
+            print(f"check_benchmark: FAILED: {program}: {failure}")
+            return 1
+        failures = check_records(records)
+        for f in failures:
+            print(f"check_benchmark: FAILED: {program}: {f}")
+        if failures:
+            return 1
+        misses = check_expectations(records, expectations)
+        if not misses:
+            break
+        if attempt == 1:
+            for miss in misses:
+                print(f"check_benchmark: {program}: missed in the first run, measured again: {miss}")
+            continue
+        for miss in misses:
+            print(f"check_benchmark: FAILED: {program}: missed in both runs: {miss}")
+        return 1
+    print(f"check_benchmark: {program}: {len(records)} benchmarks without error, every counter finite, "
+          f"{len(expectations)} expectations met")
+    return 0
+
+
+def run_program(command):
+    """Runs the benchmark program with JSON output: (its records, None), or (None, why it failed)."""
+    program = os.path.basename(command[0])
     with tempfile.TemporaryDirectory() as directory:
         out = os.path.join(directory, "out.json")
         # Benchmarks time the framework as users run it: without dependency checking,
         # which the test presets turn on for every other test.
         environment = dict(os.environ, RLED_CHECK_DEPENDENCIES="0")
         code = subprocess.call(command + [f"--benchmark_out={out}", "--benchmark_out_format=json"], env=environment)
-        program = os.path.basename(command[0])
         if code != 0:
-            print(f"check_benchmark: FAILED: {program} exited with code {code}")
-            return 1
+            return None, f"{program} exited with code {code}"
         try:
             with open(out, encoding="utf-8") as f:
-                records = json.load(f).get("benchmarks", [])
+                return json.load(f).get("benchmarks", []), None
         except (OSError, ValueError) as e:
-            print(f"check_benchmark: FAILED: {program}: cannot read its JSON output {out}: {e}")
-            return 1
-    failures = check(records, expectations)
-    for failure in failures:
-        print(f"check_benchmark: FAILED: {program}: {failure}")
-    if failures:
-        return 1
-    print(f"check_benchmark: {program}: {len(records)} benchmarks without error, every counter finite, "
-          f"{len(expectations)} expectations met")
-    return 0
+            return None, f"cannot read its JSON output {out}: {e}"
 
 
 if __name__ == "__main__":
