@@ -1,5 +1,6 @@
 #include "rled/diagrams/ik_factory.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -74,8 +75,9 @@ std::shared_ptr<const manipulator::IkSolver> MakeIkSolver(const Scenario& scenar
     throw std::invalid_argument("scenario: robot '" + arm.name() + "' has " + std::to_string(arm.num_joints()) +
                                 " joints: an operational path needs 6 free ones: lock " +
                                 std::to_string(arm.num_joints() - 6) + " (ik.lock, e.g. ik: {lock: [" +
-                                arm.joint(arm.num_joints() - 1).name +
-                                "]}; docs/manipulator.md), or give a joint-space path (trajectory.kind: joint)");
+                                arm.joint(std::min(2, arm.num_joints() - 1)).name + (arm.num_joints() > 7 ? ", …" : "") +
+                                "]}; docs/robots.md, \"Redundant arms\", on which to choose), or give a joint-space path"
+                                " (trajectory.kind: joint)");
   }
   const manipulator::Chain chain = IkChain(scenario, arm);
   if (chain.num_joints() == 6) {

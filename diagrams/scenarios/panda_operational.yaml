@@ -5,8 +5,8 @@
 # line, a full circle of radius 0.05 m, the line back, a hold (8 s). The redundancy is
 # resolved by locking joint 3 at its ready value 0 (ik.lock; docs/manipulator.md,
 # "Redundant arms"): the IK block works on the 6-joint chain with joint 3 rigid, through the
-# numeric IK (LevenbergMarquardtIkSolver, no closed form), and its J is best conditioned
-# along this path with joint 3 locked (docs/robots.md). Arm and motors:
+# numeric IK (LevenbergMarquardtIkSolver, no closed form), and its J is better conditioned
+# along this path with joint 3 locked than with joint 7 (docs/robots.md). Arm and motors:
 # diagrams/robots/panda.urdf and panda_motors.yaml (kinematics and inertias published,
 # motors estimated).
 #   rled simulate diagrams/scenarios/panda_operational.yaml

@@ -58,8 +58,8 @@ class IkSolver {
   /// Writes the solution for `tool_pose` (base frame) to `q` and returns true; or returns
   /// false and says why in `why` (the only case that may allocate). `scratch` is one this
   /// solver's MakeScratch made (null if it makes none), used by one caller at a time.
-  /// Throws std::invalid_argument if the seed's size is not num_joints() or the scratch
-  /// is not this solver's.
+  /// Throws std::invalid_argument if the seed's size is not num_joints(), or if this solver
+  /// uses a scratch and `scratch` is not one it made.
   bool Solve(const Eigen::Isometry3d& tool_pose, const JointVectord& seed, Scratch* scratch, JointVectord& q,
              std::string& why) const {
     if (seed.size() != num_joints()) ThrowSeedSize(seed.size());
@@ -90,11 +90,12 @@ class IkScratch {
   /// Makes `solver`'s scratch (allocates); `solver` must not be null.
   explicit IkScratch(std::shared_ptr<const IkSolver> solver)
       : solver_(std::move(solver)), scratch_(solver_->MakeScratch()) {}
-  IkScratch(const IkScratch& other) : solver_(other.solver_), scratch_(solver_->MakeScratch()) {}
+  IkScratch(const IkScratch& other)
+      : solver_(other.solver_), scratch_(solver_ ? solver_->MakeScratch() : nullptr) {}
   IkScratch& operator=(const IkScratch& other) {
     if (this != &other) {
       solver_ = other.solver_;
-      scratch_ = solver_->MakeScratch();
+      scratch_ = solver_ ? solver_->MakeScratch() : nullptr;
     }
     return *this;
   }
@@ -164,9 +165,9 @@ class AnalyticIkSolver final : public IkSolver {
 class LevenbergMarquardtIkSolver final : public IkSolver {
  public:
   /// max_seed_offset: 0.3 rad. On random well-conditioned postures of the test arms (the
-  /// offset-wrist arm, the Panda with joint 3 locked) the first seeds that reach another
-  /// branch are in the 0.6 rad box, none in 100,000 of the 0.5 rad box; 0.3 rad keeps a
-  /// margin of 2 to the first.
+  /// offset-wrist arm, the Panda with joint 3 locked) no seed of the 0.5 rad box reaches
+  /// another branch, and some of the 0.6 rad box do on the Panda; 0.3 rad keeps a margin of
+  /// 2 to those.
   static constexpr double kMaxSeedOffset = 0.3;
 
   /// The tolerances of the IK block: 1e-12 m and 1e-12 rad. The joint error of a converged

@@ -105,7 +105,18 @@ Chain ReducedChain(const Chain& chain, const std::vector<std::pair<int, double>>
     }
     pending = link_frame;
   }
-  return Chain(chain.name(), std::move(segments), pending * chain.tool_in_last_link(), chain.gravity());
+  // Named after its locks: messages about the reduced chain number its joints 1..6, which
+  // are not the full chain's numbers ("joint 3 'panda_joint4' of chain 'panda with
+  // panda_joint3 locked'").
+  std::string name = chain.name() + " with ";
+  bool first = true;
+  for (int i = 0; i < chain.num_joints(); ++i) {
+    if (!locked[static_cast<size_t>(i)]) continue;
+    name += (first ? "" : ", ") + chain.joint(i).name;
+    first = false;
+  }
+  name += " locked";
+  return Chain(std::move(name), std::move(segments), pending * chain.tool_in_last_link(), chain.gravity());
 }
 
 }  // namespace

@@ -33,6 +33,8 @@ class JointLock {
   /// The chain with the locked joints rigid: n − (number locked) joints, the free ones in
   /// their order; each locked link merged into the link before it (the base: dropped),
   /// the joint after it placed through it, and the tool placed through a locked last link.
+  /// Named "<chain> with <locked joints> locked", since its joint numbers are not the full
+  /// chain's.
   const Chain& reduced_chain() const { return reduced_; }
   /// The locked joints (index, value), sorted by index.
   const std::vector<std::pair<int, double>>& locked() const { return locked_; }

@@ -103,7 +103,8 @@ struct JointSpaceReferenceOptions {
 /// at the log times (options().precomputed; filled with RecordInto).
 class JointSpaceReference final : public LeafSystem {
  public:
-  /// `chain` (6 joints) and `ik` describe the same arm (e.g. paper_arm::MakeChain() and
+  /// `chain` (n ≥ 6 joints, n − 6 of them in options.locked_joints) and `ik` (for the
+  /// chain with those joints locked) describe the same arm (e.g. paper_arm::MakeChain() and
   /// paper_arm::MakeInverseKinematics()), tracking options.solution_number. Throws
   /// std::invalid_argument naming the block (and the joint, for a bad lock).
   JointSpaceReference(std::string name, Chain chain, GeometricInverseKinematics ik,

@@ -183,7 +183,7 @@ TEST_P(RledTuneArmTest, BeatsThePaperGainsWithinTheBoundsAndBestYamlReproducesTh
   // evaluation of lowest cost, and these arms' paper gains are not their best. The
   // printed costs have 6 digits, history.csv's every digit.
   const std::size_t cost = Column(history, "cost"), feasible = Column(history, "feasible");
-  ASSERT_EQ(Row(history, 1)[1], "start");
+  ASSERT_EQ(Row(history, 1)[Column(history, "phase")], "start");
   const double start = std::stod(Row(history, 1)[cost]);
   const double best = std::stod(Row(history, run.best_evaluation)[cost]);
   EXPECT_NEAR(run.start_cost, start, 5e-6 * start);

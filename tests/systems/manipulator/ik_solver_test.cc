@@ -116,7 +116,7 @@ TEST_F(OffsetWristIkTest, EverySeedWithinAQuarterTurnGivesTheGeneratingQ) {
 // (the elbow flipped) can be about as near them. Every solve converges to a solution of
 // the pose; it is the generating q but for a few corners (measured: 1 seed in 10,000
 // here, 4 in 100,000), where the seed is about as near the elbow-flipped solution.
-TEST_F(OffsetWristIkTest, EverySeedWithinAQuarterTurnPerJointGivesTheSolutionNearestIt) {
+TEST_F(OffsetWristIkTest, EverySeedWithinAQuarterTurnPerJointGivesASolutionAndMostlyTheGeneratingOne) {
   const std::unique_ptr<IkSolver::Scratch> scratch = solver_.MakeScratch();
   double worst_pose = 0.0;
   int others = 0;

@@ -376,7 +376,7 @@ TEST(JointSpaceReferenceLockedTest, ALockedJointAtZeroOfAnInsertedJointGivesTheP
 }
 
 TEST(JointSpaceReferenceLockedTest, TheFullChainsKinematicsHoldAtTheOutputs) {
-  // The extra joint locked at 0.4: the reduced chain is no longer the paper's arm, so the
+  // The extra joint locked at 0.4: the reduced chain is not the paper's arm, so the
   // numeric solver (the IK block's LM) serves it; the truth is the full 7-joint chain's FK
   // and J at q_d.
   const Chain full = PaperArmWithExtraJoint(2);
@@ -410,7 +410,7 @@ TEST(JointSpaceReferenceLockedTest, TheFullChainsKinematicsHoldAtTheOutputs) {
   EXPECT_EQ(qdot[3], 0.0);
   EXPECT_EQ(qddot[3], 0.0);
   const trajectories::TrajectorySample x = path.Evaluate(0.5);
-  {
+  if (rled::testing::CountsMalloc()) {
     // With joints locked too, an evaluation at a new time allocates nothing.
     VectorXd y(7);
     rled::testing::ScopedAllocationCount allocations;
@@ -538,7 +538,7 @@ TEST_F(NumericJointSpaceReferenceTest, TracksTheGeneratingPathAndItsDerivatives)
     const VectorXd reference = context_->get_discrete_state();
     Update(context_.get());
     if (context_->get_discrete_state() != reference) ++moves;
-    const double te = t + 0.05;  // between two updates: the seed is up to π/4 behind
+    const double te = t + 0.05;  // between two updates: the seed is less than r = 0.3 rad behind
     FixAt(context_.get(), te - h);
     const VectorXd q_minus = Out(*context_, "q_d"), qd_minus = Out(*context_, "qdot_d");
     FixAt(context_.get(), te + h);
@@ -718,6 +718,24 @@ TEST(JointSpaceReferenceSolverTest, ASolutionOnAnotherBranchIsAnErrorNamingTheJo
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
                   "JointSpaceReference 'zero': the IK solver (other branch) declares a seed distance (max_seed_offset)"
                   " that is not positive")));
+}
+
+// On a locked chain the message numbers the joint in the full chain: the solver's joint 3 is
+// the arm's joint 4 with a joint locked before it.
+TEST(JointSpaceReferenceSolverTest, ASolutionOnAnotherBranchOfALockedChainNamesTheFullChainsJoint) {
+  JointSpaceReferenceOptions options;
+  options.locked_joints = {{1, 0.0}};
+  JointVectord reference = JointVectord::Constant(7, 0.5);
+  reference[1] = 0.0;
+  options.initial_reference = reference;
+  const JointSpaceReference block("numeric", PaperArmWithExtraJoint(0), std::make_shared<OtherBranchSolver>(),
+                                  options);
+  auto context = block.CreateDefaultContext();
+  FixPaperPathAt(block, context.get(), 1.25);
+  VectorXd q(7);
+  EXPECT_THAT([&] { block.GetOutputPort("q_d").Calc(*context, q); },
+              ::testing::ThrowsMessage<SimulationError>(::testing::HasSubstr(
+                  "the numeric IK reached a solution 0.4 rad from its seed at joint 4 (q_d = 0.9 rad")));
 }
 
 // An unreachable pose: a SimulationError naming the block, the time and the LM status.
