@@ -7,6 +7,7 @@
 #include "rled/systems/manipulator/crba.h"
 #include "rled/systems/manipulator/paper_arm.h"
 #include "rled/systems/manipulator/workspace.h"
+#include "test_utilities.h"
 
 namespace rled::manipulator {
 namespace {
@@ -23,14 +24,7 @@ std::vector<Segment> TwoSegments() {
   return segments;
 }
 
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using testing::MessageOf;
 
 TEST(ChainTest, AccessorsReturnTheSegmentsData) {
   auto segments = TwoSegments();

@@ -19,14 +19,7 @@ namespace {
 
 using ::testing::MatchesRegex;
 
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using testing::MessageOf;
 
 // The reduced chain against the full chain at the inserted q (the independent truth: the
 // full chain's own algorithms): FK, J's free columns, M's free submatrix, g's free entries.

@@ -3,8 +3,10 @@
 /// general (non-DH) random chain that exercises every code path of the algorithms.
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,17 @@
 #include "rled/systems/manipulator/types.h"
 
 namespace rled::manipulator::testing {
+
+/// The message of the std::invalid_argument `f` throws, or "no exception" (for
+/// MatchesRegex on it).
+inline std::string MessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no exception";
+}
 
 inline JointVectord RandomJointVector(std::mt19937& rng, int n, double magnitude) {
   std::uniform_real_distribution<double> uniform(-magnitude, magnitude);
