@@ -5,6 +5,8 @@ list(APPEND RLED_FRAMEWORK_SOURCES
   primitives/demultiplexer.cc
   primitives/gain.cc
   primitives/multiplexer.cc
+  primitives/quantizer.cc
+  primitives/rate_limiter.cc
   primitives/saturation.cc
   primitives/time_function_source.cc
   primitives/vector_log.cc
