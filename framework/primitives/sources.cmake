@@ -3,10 +3,12 @@ list(APPEND RLED_FRAMEWORK_SOURCES
   primitives/adder.cc
   primitives/constant_source.cc
   primitives/demultiplexer.cc
+  primitives/discrete_state_space.cc
   primitives/gain.cc
   primitives/multiplexer.cc
   primitives/saturation.cc
   primitives/time_function_source.cc
+  primitives/unit_delay.cc
   primitives/vector_log.cc
   primitives/vector_logger.cc
   primitives/zero_order_hold.cc
