@@ -4,6 +4,7 @@ list(APPEND RLED_FRAMEWORK_SOURCES
   primitives/constant_source.cc
   primitives/demultiplexer.cc
   primitives/discrete_state_space.cc
+  primitives/discrete_transfer_function.cc
   primitives/gain.cc
   primitives/multiplexer.cc
   primitives/saturation.cc
