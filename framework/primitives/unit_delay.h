@@ -14,10 +14,10 @@ namespace rled {
 /// (t_j, t_{j+1}] is u(t_j)), so UnitDelay(1) equals a ZeroOrderHold followed by one
 /// more sample of delay (two holds in series).
 ///
-///              ┌──────────────────────────────┐
-///   u   ───▶   │  UnitDelay                   │ ───▶ y     (depends on state only)
-///              │  state: s_0 … s_delay (size n)│
-///              └──────────────────────────────┘
+///              ┌────────────────────────────────┐
+///   u   ───▶   │  UnitDelay                     │ ───▶ y     (depends on state only)
+///              │  state: s_0 … s_delay (size n) │
+///              └────────────────────────────────┘
 ///
 /// The discrete state is a shift register of delay + 1 slots of size n, oldest first:
 /// the sample at t_j shifts it by one and stores u(t_j) in the newest slot, and y is the
