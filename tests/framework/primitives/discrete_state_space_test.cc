@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -43,6 +44,24 @@ std::unique_ptr<DiscreteStateSpace> AlphaFilter(double period) {
                             M(1, 1, {kAlpha}), period);
 }
 
+// A single-input, single-output filter's response to a unit step, logged every 0.25 s
+// over 5 s (its period): the values at t = 0, 0.25, ..., 5.
+std::vector<double> StepResponseAtTheSamples(std::unique_ptr<DiscreteStateSpace> filter_block) {
+  DiagramBuilder builder("step");
+  auto* one = builder.AddSystem<ConstantSource>("one", 1.0);
+  auto* filter = builder.AddSystem(std::move(filter_block));
+  auto* logger = builder.AddSystem<VectorLogger>("log", 1, 0.25);
+  builder.Connect(*one, *filter);
+  builder.Connect(*filter, *logger);
+  auto diagram = builder.Build();
+  Simulator simulator(*diagram);
+  simulator.AdvanceTo(5.0);
+  const VectorLog& log = logger->FindLog(*diagram, simulator.get_context());
+  std::vector<double> y;
+  for (int j = 0; j < log.num_samples(); ++j) y.push_back(log.sample(j)[0]);
+  return y;
+}
+
 TEST(DiscreteStateSpace, FeedthroughOnlyWhenDIsNonzero) {
   EXPECT_TRUE(AlphaFilter(0.1)->HasDirectFeedthrough(0, 0));
   const DiscreteStateSpace without_d("lag", M(1, 1, {0.5}), M(1, 1, {0.5}), M(1, 1, {1.0}), M(1, 1, {0.0}), 0.1);
@@ -54,43 +73,24 @@ TEST(DiscreteStateSpace, FeedthroughOnlyWhenDIsNonzero) {
 // Step response of the α filter, logged at the samples t_j = 0.25 j: a logger at t_j sees
 // the state before the sample at t_j, x_j, and the input now, so y_j = 1 − (1−α)^{j+1}.
 TEST(DiscreteStateSpaceSimulation, AlphaFilterStepResponseAtTheSamples) {
-  DiagramBuilder builder("step");
-  auto* one = builder.AddSystem<ConstantSource>("one", 1.0);
-  auto* filter = builder.AddSystem(AlphaFilter(0.25));
-  auto* logger = builder.AddSystem<VectorLogger>("log", 1, 0.25);
-  builder.Connect(*one, *filter);
-  builder.Connect(*filter, *logger);
-  auto diagram = builder.Build();
-  Simulator simulator(*diagram);
-  simulator.AdvanceTo(5.0);
-
-  const VectorLog& log = logger->FindLog(*diagram, simulator.get_context());
-  ASSERT_EQ(log.num_samples(), 21);
+  const std::vector<double> y = StepResponseAtTheSamples(AlphaFilter(0.25));
+  ASSERT_EQ(y.size(), 21u);
   // By hand: y_0 = α, y_1 = 0.75·0.25 + 0.25, ... (all exact in binary).
-  EXPECT_EQ(log.sample(0)[0], 0.25);
-  EXPECT_EQ(log.sample(1)[0], 0.4375);
-  EXPECT_EQ(log.sample(2)[0], 0.578125);
-  EXPECT_EQ(log.sample(3)[0], 0.68359375);
-  for (int j = 0; j < log.num_samples(); ++j)
-    EXPECT_NEAR(log.sample(j)[0], 1.0 - std::pow(1.0 - kAlpha, j + 1), 1e-15) << "t = " << log.time(j);
+  EXPECT_EQ(y[0], 0.25);
+  EXPECT_EQ(y[1], 0.4375);
+  EXPECT_EQ(y[2], 0.578125);
+  EXPECT_EQ(y[3], 0.68359375);
+  for (size_t j = 0; j < y.size(); ++j)
+    EXPECT_NEAR(y[j], 1.0 - std::pow(1.0 - kAlpha, static_cast<double>(j + 1)), 1e-15) << "sample " << j;
 }
 
 // The same filter with D = 0 (y = x): one sample later, y logged at t_j is 1 − (1−α)^j.
 TEST(DiscreteStateSpaceSimulation, StrictlyProperFilterIsOneSampleLater) {
-  DiagramBuilder builder("step");
-  auto* one = builder.AddSystem<ConstantSource>("one", 1.0);
-  auto* filter = builder.AddSystem<DiscreteStateSpace>("lag", M(1, 1, {1 - kAlpha}), M(1, 1, {kAlpha}),
-                                                       M(1, 1, {1.0}), M(1, 1, {0.0}), 0.25);
-  auto* logger = builder.AddSystem<VectorLogger>("log", 1, 0.25);
-  builder.Connect(*one, *filter);
-  builder.Connect(*filter, *logger);
-  auto diagram = builder.Build();
-  Simulator simulator(*diagram);
-  simulator.AdvanceTo(5.0);
-  const VectorLog& log = logger->FindLog(*diagram, simulator.get_context());
-  ASSERT_EQ(log.num_samples(), 21);
-  for (int j = 0; j < log.num_samples(); ++j)
-    EXPECT_NEAR(log.sample(j)[0], 1.0 - std::pow(1.0 - kAlpha, j), 1e-15) << "t = " << log.time(j);
+  const std::vector<double> y = StepResponseAtTheSamples(std::make_unique<DiscreteStateSpace>(
+      "lag", M(1, 1, {1 - kAlpha}), M(1, 1, {kAlpha}), M(1, 1, {1.0}), M(1, 1, {0.0}), 0.25));
+  ASSERT_EQ(y.size(), 21u);
+  for (size_t j = 0; j < y.size(); ++j)
+    EXPECT_NEAR(y[j], 1.0 - std::pow(1.0 - kAlpha, static_cast<double>(j)), 1e-15) << "sample " << j;
 }
 
 // A = [0.9 0.1; 0 0.8] has A^j = [0.9^j, 0.9^j − 0.8^j; 0, 0.8^j] (distinct eigenvalues
